@@ -1,0 +1,1 @@
+add_executable(accel-bounds main.cpp)

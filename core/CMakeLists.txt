@@ -1,0 +1,6 @@
+add_library(accel_core
+  src/bounds.cpp
+  src/number_text.cpp
+  src/parameters.cpp
+)
+target_include_directories(accel_core PUBLIC include)

@@ -1,0 +1,249 @@
+#include "accel/bounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "accel/number_text.hpp"
+
+namespace accel {
+namespace {
+
+// A broken rule reads "<rule>, got <value>", e.g. "rJ must be >= 0, got -0.1".
+std::optional<InputError> unless(bool holds, const std::string& rule, double value) {
+  if (holds) return std::nullopt;
+  return InputError{rule + ", got " + shortest_text(value)};
+}
+
+std::optional<InputError> unless_finite(const std::string& name, double value) {
+  return unless(std::isfinite(value), name + " must be finite", value);
+}
+
+template <typename... Checks>
+std::optional<InputError> first_broken(Checks... checks) {
+  std::optional<InputError> broken;
+  // Fold over the checks in order, keeping the first that failed.
+  ((broken = broken ? broken : checks()), ...);
+  return broken;
+}
+
+std::optional<InputError> check_range(const std::string& symbol, Interval range) {
+  return first_broken([&] { return unless_finite(symbol + "_min", range.lo); },
+                      [&] { return unless_finite(symbol + "_max", range.hi); },
+                      [&] {
+                        return unless(range.lo <= range.hi,
+                                      symbol + "_max must be >= " + symbol +
+                                          "_min = " + shortest_text(range.lo),
+                                      range.hi);
+                      });
+}
+
+std::optional<InputError> check_model(const JointModel& model) {
+  return first_broken([&] { return unless_finite("actual J", model.inertia); },
+                      [&] { return unless_finite("actual B", model.damping); },
+                      [&] { return unless_finite("actual d", model.disturbance); },
+                      [&] { return unless(model.inertia > 0, "actual J must be > 0", model.inertia); },
+                      [&] { return unless(model.damping >= 0, "actual B must be >= 0", model.damping); });
+}
+
+bool contains(Interval range, double value) { return range.lo <= value && value <= range.hi; }
+
+double acceleration_of(const JointModel& model, double torque, double velocity) {
+  return (torque - model.damping * velocity + model.disturbance) / model.inertia;
+}
+
+double torque_for(const ModelFamily& family, double a_des, double velocity) {
+  return family.j_hat * a_des + family.b_hat * velocity;
+}
+
+// -1 gives the lower end, +1 the upper end exactly, 0 the centre.
+double at_position(Interval range, double position) {
+  if (position == 1) return range.hi;
+  if (position == -1) return range.lo;
+  const double centre = range.lo / 2 + range.hi / 2;
+  const double half_width = range.hi / 2 - range.lo / 2;
+  return centre + position * half_width;
+}
+
+// The request a at which a numerator endpoint Jhat a + Bhat v + offset is zero,
+// offset being that endpoint's value at zero torque.
+double zero_crossing(const ModelFamily& family, double velocity, double offset) {
+  return -(family.b_hat * velocity + offset) / family.j_hat;
+}
+
+constexpr int kMaxSweepPoints = 10'000'000;
+
+}  // namespace
+
+Result<ModelFamily> family_from_half_widths(const HalfWidths& w) {
+  const ModelFamily family{w.j_hat, w.b_hat, {w.j_hat - w.r_j, w.j_hat + w.r_j},
+                           {w.b_hat - w.r_b, w.b_hat + w.r_b}, {-w.d_max, w.d_max}};
+  const auto broken = first_broken(
+      [&] { return unless_finite("Jhat", w.j_hat); }, [&] { return unless_finite("Bhat", w.b_hat); },
+      [&] { return unless_finite("rJ", w.r_j); }, [&] { return unless_finite("rB", w.r_b); },
+      [&] { return unless_finite("D", w.d_max); },
+      [&] { return unless(w.r_j >= 0, "rJ must be >= 0", w.r_j); },
+      [&] { return unless(w.r_b >= 0, "rB must be >= 0", w.r_b); },
+      [&] { return unless(w.d_max >= 0, "D must be >= 0", w.d_max); },
+      [&] { return unless(family.inertia.lo > 0, "J_min = Jhat - rJ must be > 0", family.inertia.lo); },
+      [&] {
+        return unless(family.damping.lo >= 0, "B_min = Bhat - rB must be >= 0", family.damping.lo);
+      },
+      [&] { return unless_finite("J_max = Jhat + rJ", family.inertia.hi); },
+      [&] { return unless_finite("B_max = Bhat + rB", family.damping.hi); });
+  if (broken) return *broken;
+  return family_from_ranges(family);
+}
+
+Result<ModelFamily> family_from_ranges(const ModelFamily& f) {
+  const auto broken = first_broken(
+      [&] { return unless_finite("Jhat", f.j_hat); }, [&] { return unless_finite("Bhat", f.b_hat); },
+      [&] { return check_range("J", f.inertia); }, [&] { return check_range("B", f.damping); },
+      [&] { return check_range("d", f.disturbance); },
+      [&] { return unless(f.inertia.lo > 0, "J_min must be > 0", f.inertia.lo); },
+      [&] { return unless(f.damping.lo >= 0, "B_min must be >= 0", f.damping.lo); },
+      [&] { return unless(f.j_hat > 0, "Jhat must be > 0", f.j_hat); },
+      [&] { return unless(f.b_hat >= 0, "Bhat must be >= 0", f.b_hat); });
+  if (broken) return *broken;
+  return f;
+}
+
+Result<Command> nominal_command(const ModelFamily& family, double velocity, double a_des) {
+  const double torque = torque_for(family, a_des, velocity);
+  const auto broken = first_broken(
+      [&] { return unless_finite("v", velocity); }, [&] { return unless_finite("a_des", a_des); },
+      [&] { return unless_finite("tau = Jhat a_des + Bhat v", torque); });
+  if (broken) return *broken;
+  return Command{velocity, torque, a_des};
+}
+
+Result<Command> applied_torque(double velocity, double torque) {
+  const auto broken = first_broken([&] { return unless_finite("v", velocity); },
+                                   [&] { return unless_finite("tau", torque); });
+  if (broken) return *broken;
+  return Command{velocity, torque, std::nullopt};
+}
+
+Interval numerator_range(const ModelFamily& family, double torque, double velocity) {
+  const double with_b_min = -family.damping.lo * velocity;
+  const double with_b_max = -family.damping.hi * velocity;
+  return {torque + std::min(with_b_min, with_b_max) + family.disturbance.lo,
+          torque + std::max(with_b_min, with_b_max) + family.disturbance.hi};
+}
+
+Interval acceleration_range(const ModelFamily& family, Interval numerator) {
+  // Rounding is monotone, so the floating-point minimum of the four
+  // quotients is the one the real-arithmetic argument picks by sign.
+  const Interval j = family.inertia;
+  return {numerator.lo >= 0 ? numerator.lo / j.hi : numerator.lo / j.lo,
+          numerator.hi >= 0 ? numerator.hi / j.lo : numerator.hi / j.hi};
+}
+
+Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const Command& command) {
+  AccelerationBounds bounds{};
+  bounds.torque = command.torque;
+  bounds.numerator = numerator_range(family, command.torque, command.velocity);
+  bounds.acceleration = acceleration_range(family, bounds.numerator);
+  int index = 0;
+  for (const End n : {End::min, End::max}) {
+    for (const End j : {End::min, End::max}) {
+      const double numerator = n == End::min ? bounds.numerator.lo : bounds.numerator.hi;
+      const double inertia = j == End::min ? family.inertia.lo : family.inertia.hi;
+      const double value = numerator / inertia;
+      bounds.candidates[index++] = {n, j, value, value == bounds.acceleration.lo,
+                                    value == bounds.acceleration.hi};
+    }
+  }
+  const auto broken = first_broken(
+      [&] { return unless_finite("N_min", bounds.numerator.lo); },
+      [&] { return unless_finite("N_max", bounds.numerator.hi); },
+      [&] { return unless_finite("a_min", bounds.acceleration.lo); },
+      [&] { return unless_finite("a_max", bounds.acceleration.hi); });
+  if (broken) return InputError{broken->message + " (out of double range)"};
+  if (command.a_des) {
+    bounds.worst_error = std::max(std::abs(bounds.acceleration.lo - *command.a_des),
+                                  std::abs(bounds.acceleration.hi - *command.a_des));
+  }
+  return bounds;
+}
+
+Result<ModelResponse> model_response(const ModelFamily& family, const Command& command,
+                                     const JointModel& model) {
+  if (auto broken = check_model(model)) return *broken;
+  ModelResponse response{};
+  response.acceleration = acceleration_of(model, command.torque, command.velocity);
+  if (auto broken = unless_finite("actual a", response.acceleration)) {
+    return InputError{broken->message + " (out of double range)"};
+  }
+  if (command.a_des) response.error = response.acceleration - *command.a_des;
+  response.inside_box = {contains(family.inertia, model.inertia),
+                         contains(family.damping, model.damping),
+                         contains(family.disturbance, model.disturbance)};
+  return response;
+}
+
+Result<JointModel> model_at(const ModelFamily& family, const BoxPosition& position) {
+  const auto in_unit_range = [](const std::string& name, double s) {
+    return unless(s >= -1 && s <= 1, name + " must be in [-1, 1]", s);
+  };
+  const auto broken = first_broken([&] { return in_unit_range("sJ", position.inertia); },
+                                   [&] { return in_unit_range("sB", position.damping); },
+                                   [&] { return in_unit_range("sD", position.disturbance); });
+  if (broken) return *broken;
+  return JointModel{at_position(family.inertia, position.inertia),
+                    at_position(family.damping, position.damping),
+                    at_position(family.disturbance, position.disturbance)};
+}
+
+Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
+                        const std::optional<JointModel>& selected) {
+  const auto broken = first_broken(
+      [&] { return unless_finite("v", velocity); },
+      [&] { return unless_finite("sweep from", range.from); },
+      [&] { return unless_finite("sweep to", range.to); },
+      [&] {
+        return unless(range.from < range.to,
+                      "sweep to must be > sweep from = " + shortest_text(range.from), range.to);
+      },
+      [&] { return unless_finite("sweep to - from", range.to - range.from); },
+      [&] { return unless(range.points >= 2, "sweep points must be >= 2", range.points); },
+      [&] {
+        return unless(range.points <= kMaxSweepPoints,
+                      "sweep points must be <= " + std::to_string(kMaxSweepPoints), range.points);
+      },
+      [&] { return selected ? check_model(*selected) : std::nullopt; });
+  if (broken) return *broken;
+
+  Band band;
+  std::vector<double>& a_des = band.a_des;
+  const double step = (range.to - range.from) / (range.points - 1);
+  for (int i = 0; i + 1 < range.points; ++i) a_des.push_back(range.from + step * i);
+  a_des.push_back(range.to);
+  const Interval zero_torque_numerator = numerator_range(family, 0, velocity);
+  for (const double kink : {zero_crossing(family, velocity, zero_torque_numerator.lo),
+                            zero_crossing(family, velocity, zero_torque_numerator.hi)}) {
+    if (kink > range.from && kink < range.to) a_des.push_back(kink);
+  }
+  std::sort(a_des.begin(), a_des.end());
+  a_des.erase(std::unique(a_des.begin(), a_des.end()), a_des.end());
+
+  const std::size_t n = a_des.size();
+  band.a_min.resize(n);
+  band.a_max.resize(n);
+  band.nominal = a_des;
+  if (selected) band.selected.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double torque = torque_for(family, a_des[i], velocity);
+    const Interval a = acceleration_range(family, numerator_range(family, torque, velocity));
+    band.a_min[i] = a.lo;
+    band.a_max[i] = a.hi;
+    if (selected) band.selected[i] = acceleration_of(*selected, torque, velocity);
+    if (!std::isfinite(a.lo) || !std::isfinite(a.hi) ||
+        (selected && !std::isfinite(band.selected[i]))) {
+      return InputError{"the band is out of double range at a_des = " + shortest_text(a_des[i])};
+    }
+  }
+  return band;
+}
+
+}  // namespace accel

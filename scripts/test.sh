@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The one test command (npm test): installs what is missing, builds, and runs
+# every suite: C++ (CTest), Node (the JS API) and the browser (Chromium).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/ensure-deps.sh
+bash scripts/build.sh
+
+echo "== C++ tests (ctest)"
+ctest --test-dir build --output-on-failure
+
+shopt -s nullglob
+node_tests=(tests/node/*.test.mjs)
+if [ ${#node_tests[@]} -gt 0 ]; then
+  echo "== Node tests (JS API)"
+  node --test "${node_tests[@]}"
+fi
+browser_tests=(tests/browser/*.test.mjs)
+if [ ${#browser_tests[@]} -gt 0 ]; then
+  echo "== Browser tests (Chromium)"
+  node --test --test-concurrency=1 "${browser_tests[@]}"
+fi

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+include(GoogleTest)
+
+# The shared fixtures and the CLI under test, found the same way by every test.
+set(ACCEL_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+
+function(accel_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE accel_core GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE
+    ACCEL_FIXTURES_DIR="${ACCEL_FIXTURES_DIR}"
+    ACCEL_CLI_PATH="$<TARGET_FILE:accel-bounds>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+accel_test(seed_cases_test cpp/seed_cases_test.cpp cpp/fixtures.cpp)
+accel_test(properties_test cpp/properties_test.cpp)
+accel_test(cli_test cpp/cli_test.cpp cpp/fixtures.cpp)
+add_dependencies(cli_test accel-bounds)
