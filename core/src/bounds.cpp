@@ -28,22 +28,23 @@ std::optional<InputError> first_broken(Checks... checks) {
 }
 
 std::optional<InputError> check_range(const std::string& symbol, Interval range) {
-  return first_broken([&] { return unless_finite(symbol + "_min", range.lo); },
-                      [&] { return unless_finite(symbol + "_max", range.hi); },
-                      [&] {
-                        return unless(range.lo <= range.hi,
-                                      symbol + "_max must be >= " + symbol +
-                                          "_min = " + shortest_text(range.lo),
-                                      range.hi);
-                      });
+  return first_broken(
+      [&] { return unless_finite(symbol + "_min", range.lo); },
+      [&] { return unless_finite(symbol + "_max", range.hi); },
+      [&] {
+        return unless(range.lo <= range.hi,
+                      symbol + "_max must be >= " + symbol + "_min = " + shortest_text(range.lo),
+                      range.hi);
+      });
 }
 
 std::optional<InputError> check_model(const JointModel& model) {
-  return first_broken([&] { return unless_finite("actual J", model.inertia); },
-                      [&] { return unless_finite("actual B", model.damping); },
-                      [&] { return unless_finite("actual d", model.disturbance); },
-                      [&] { return unless(model.inertia > 0, "actual J must be > 0", model.inertia); },
-                      [&] { return unless(model.damping >= 0, "actual B must be >= 0", model.damping); });
+  return first_broken(
+      [&] { return unless_finite("actual J", model.inertia); },
+      [&] { return unless_finite("actual B", model.damping); },
+      [&] { return unless_finite("actual d", model.disturbance); },
+      [&] { return unless(model.inertia > 0, "actual J must be > 0", model.inertia); },
+      [&] { return unless(model.damping >= 0, "actual B must be >= 0", model.damping); });
 }
 
 bool contains(Interval range, double value) { return range.lo <= value && value <= range.hi; }
@@ -62,7 +63,8 @@ double at_position(Interval range, double position) {
   if (position == -1) return range.lo;
   const double centre = range.lo / 2 + range.hi / 2;
   const double half_width = range.hi / 2 - range.lo / 2;
-  return centre + position * half_width;
+  // Rounding may step an ulp past an end; the model must stay in the box.
+  return std::clamp(centre + position * half_width, range.lo, range.hi);
 }
 
 // The request a at which a numerator endpoint Jhat a + Bhat v + offset is zero,
@@ -76,16 +78,21 @@ constexpr int kMaxSweepPoints = 10'000'000;
 }  // namespace
 
 Result<ModelFamily> family_from_half_widths(const HalfWidths& w) {
-  const ModelFamily family{w.j_hat, w.b_hat, {w.j_hat - w.r_j, w.j_hat + w.r_j},
-                           {w.b_hat - w.r_b, w.b_hat + w.r_b}, {-w.d_max, w.d_max}};
+  const ModelFamily family{w.j_hat,
+                           w.b_hat,
+                           {w.j_hat - w.r_j, w.j_hat + w.r_j},
+                           {w.b_hat - w.r_b, w.b_hat + w.r_b},
+                           {-w.d_max, w.d_max}};
   const auto broken = first_broken(
-      [&] { return unless_finite("Jhat", w.j_hat); }, [&] { return unless_finite("Bhat", w.b_hat); },
-      [&] { return unless_finite("rJ", w.r_j); }, [&] { return unless_finite("rB", w.r_b); },
-      [&] { return unless_finite("D", w.d_max); },
+      [&] { return unless_finite("Jhat", w.j_hat); },
+      [&] { return unless_finite("Bhat", w.b_hat); }, [&] { return unless_finite("rJ", w.r_j); },
+      [&] { return unless_finite("rB", w.r_b); }, [&] { return unless_finite("D", w.d_max); },
       [&] { return unless(w.r_j >= 0, "rJ must be >= 0", w.r_j); },
       [&] { return unless(w.r_b >= 0, "rB must be >= 0", w.r_b); },
       [&] { return unless(w.d_max >= 0, "D must be >= 0", w.d_max); },
-      [&] { return unless(family.inertia.lo > 0, "J_min = Jhat - rJ must be > 0", family.inertia.lo); },
+      [&] {
+        return unless(family.inertia.lo > 0, "J_min = Jhat - rJ must be > 0", family.inertia.lo);
+      },
       [&] {
         return unless(family.damping.lo >= 0, "B_min = Bhat - rB must be >= 0", family.damping.lo);
       },
@@ -97,9 +104,9 @@ Result<ModelFamily> family_from_half_widths(const HalfWidths& w) {
 
 Result<ModelFamily> family_from_ranges(const ModelFamily& f) {
   const auto broken = first_broken(
-      [&] { return unless_finite("Jhat", f.j_hat); }, [&] { return unless_finite("Bhat", f.b_hat); },
-      [&] { return check_range("J", f.inertia); }, [&] { return check_range("B", f.damping); },
-      [&] { return check_range("d", f.disturbance); },
+      [&] { return unless_finite("Jhat", f.j_hat); },
+      [&] { return unless_finite("Bhat", f.b_hat); }, [&] { return check_range("J", f.inertia); },
+      [&] { return check_range("B", f.damping); }, [&] { return check_range("d", f.disturbance); },
       [&] { return unless(f.inertia.lo > 0, "J_min must be > 0", f.inertia.lo); },
       [&] { return unless(f.damping.lo >= 0, "B_min must be >= 0", f.damping.lo); },
       [&] { return unless(f.j_hat > 0, "Jhat must be > 0", f.j_hat); },
@@ -154,11 +161,10 @@ Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const 
                                     value == bounds.acceleration.hi};
     }
   }
-  const auto broken = first_broken(
-      [&] { return unless_finite("N_min", bounds.numerator.lo); },
-      [&] { return unless_finite("N_max", bounds.numerator.hi); },
-      [&] { return unless_finite("a_min", bounds.acceleration.lo); },
-      [&] { return unless_finite("a_max", bounds.acceleration.hi); });
+  const auto broken = first_broken([&] { return unless_finite("N_min", bounds.numerator.lo); },
+                                   [&] { return unless_finite("N_max", bounds.numerator.hi); },
+                                   [&] { return unless_finite("a_min", bounds.acceleration.lo); },
+                                   [&] { return unless_finite("a_max", bounds.acceleration.hi); });
   if (broken) return InputError{broken->message + " (out of double range)"};
   if (command.a_des) {
     bounds.worst_error = std::max(std::abs(bounds.acceleration.lo - *command.a_des),

@@ -58,8 +58,9 @@ Result<ModelFamily> resolve_family(const ParameterSet& p) {
     return family_from_half_widths({*p.j_hat, *p.b_hat, *p.r_j, *p.r_b, *p.d_max});
   }
   if (p.r_j || p.r_b) {
-    return InputError{"give the box either as half-widths (rJ, rB, dMax) or as ranges "
-                      "(jMin, jMax, bMin, bMax, dMin, dMax), not both"};
+    return InputError{
+        "give the box either as half-widths (rJ, rB, dMax) or as ranges "
+        "(jMin, jMax, bMin, bMax, dMin, dMax), not both"};
   }
   if (auto missing = require_all(p, "jMin", "jMax", "bMin", "bMax", "dMin", "dMax")) {
     return *missing;

@@ -17,7 +17,7 @@ namespace accel {
 
 struct ParameterSet {
   std::optional<double> j_hat, b_hat;
-  std::optional<double> r_j, r_b, d_max;  // the half-width form
+  std::optional<double> r_j, r_b, d_max;                    // the half-width form
   std::optional<double> j_min, j_max, b_min, b_max, d_min;  // explicit ranges
   std::optional<double> velocity;
   std::optional<double> a_des, torque;  // exactly one of them

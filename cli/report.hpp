@@ -1,0 +1,26 @@
+// The CLI's outputs for one case: a readable report, one JSON object, and
+// the short JSON line of --batch.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "accel/bounds.hpp"
+#include "accel/parameters.hpp"
+
+namespace accel::cli {
+
+struct SelectedModel {
+  JointModel model;
+  ModelResponse response;
+};
+
+std::string human_report(const Case& c, const AccelerationBounds& bounds,
+                         const std::optional<SelectedModel>& selected);
+std::string json_report(const Case& c, const AccelerationBounds& bounds,
+                        const std::optional<SelectedModel>& selected);
+std::string batch_line(const AccelerationBounds& bounds);
+std::string error_line(std::string_view message);
+
+}  // namespace accel::cli

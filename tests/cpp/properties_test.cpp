@@ -1,0 +1,188 @@
+// Properties of the bound over many random boxes: containment of every model
+// in the box, tightness (each endpoint is a corner's acceleration), sign
+// handling for both velocity signs and numerators that cross zero, and a
+// sweep whose straight lines are the exact band.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "accel/bounds.hpp"
+
+namespace accel {
+namespace {
+
+struct RandomCase {
+  ModelFamily family;
+  Command command;
+};
+
+class RandomBoxes {
+ public:
+  explicit RandomBoxes(unsigned seed) : rng_(seed) {}
+
+  RandomCase next() {
+    const double j_hat = uniform(0.05, 10);
+    const double b_hat = uniform(0, 3);
+    // Degenerate widths (point boxes) a fifth of the time each.
+    const double r_j = maybe_zero(uniform(0, 0.95) * j_hat);
+    const double r_b = maybe_zero(uniform(0, 1) * b_hat);
+    const double d_max = maybe_zero(uniform(0, 3));
+    const ModelFamily family = family_from_half_widths({j_hat, b_hat, r_j, r_b, d_max}).value();
+    const double v = maybe_zero(uniform(-5, 5));
+    // Half of the requests sit near a kink, where a numerator crosses zero.
+    const double numerator_offset =
+        (coin() ? -b_hat * v + d_max + r_b * std::abs(v) : -b_hat * v - d_max - r_b * std::abs(v));
+    const double a_des = coin() ? uniform(-5, 5) : numerator_offset / j_hat + uniform(-1e-3, 1e-3);
+    return {family, nominal_command(family, v, a_des).value()};
+  }
+
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
+  bool coin() { return std::bernoulli_distribution(0.5)(rng_); }
+
+ private:
+  double maybe_zero(double x) { return std::bernoulli_distribution(0.2)(rng_) ? 0 : x; }
+  std::mt19937_64 rng_;
+};
+
+double acceleration_of(const Command& c, double j, double b, double d) {
+  return (c.torque - b * c.velocity + d) / j;
+}
+
+// Floating-point slack for comparing differently rounded evaluations.
+double slack(const RandomCase& rc) {
+  const double scale = std::abs(rc.command.torque) +
+                       rc.family.damping.hi * std::abs(rc.command.velocity) +
+                       rc.family.disturbance.hi;
+  return 1e-13 * scale / rc.family.inertia.lo + 1e-300;
+}
+
+TEST(Properties, EveryModelInTheBoxLiesInsideTheInterval) {
+  RandomBoxes boxes(20261212);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const RandomCase rc = boxes.next();
+    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
+    const Interval a = bounds.acceleration;
+    const double eps = slack(rc);
+    const ModelFamily& f = rc.family;
+    for (int i = 0; i < 200; ++i) {
+      const double j = boxes.uniform(f.inertia.lo, std::nextafter(f.inertia.hi, INFINITY));
+      const double b = boxes.uniform(f.damping.lo, std::nextafter(f.damping.hi, INFINITY));
+      const double d = boxes.uniform(f.disturbance.lo, std::nextafter(f.disturbance.hi, INFINITY));
+      const double value =
+          acceleration_of(rc.command, std::min(j, f.inertia.hi), std::min(b, f.damping.hi),
+                          std::min(d, f.disturbance.hi));
+      ASSERT_GE(value, a.lo - eps) << "trial " << trial;
+      ASSERT_LE(value, a.hi + eps) << "trial " << trial;
+    }
+  }
+}
+
+TEST(Properties, EachEndpointIsAttainedByACornerOfTheBox) {
+  RandomBoxes boxes(7);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const RandomCase rc = boxes.next();
+    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
+    const ModelFamily& f = rc.family;
+    double corner_min = INFINITY;
+    double corner_max = -INFINITY;
+    for (const double j : {f.inertia.lo, f.inertia.hi}) {
+      for (const double b : {f.damping.lo, f.damping.hi}) {
+        for (const double d : {f.disturbance.lo, f.disturbance.hi}) {
+          const double value = acceleration_of(rc.command, j, b, d);
+          corner_min = std::min(corner_min, value);
+          corner_max = std::max(corner_max, value);
+        }
+      }
+    }
+    const double eps = slack(rc);
+    ASSERT_NEAR(bounds.acceleration.lo, corner_min, eps) << "trial " << trial;
+    ASSERT_NEAR(bounds.acceleration.hi, corner_max, eps) << "trial " << trial;
+  }
+}
+
+TEST(Properties, TheIntervalIsTheExtremeOfTheFourCandidates) {
+  RandomBoxes boxes(11);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const RandomCase rc = boxes.next();
+    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
+    double lo = INFINITY;
+    double hi = -INFINITY;
+    bool min_marked = false;
+    bool max_marked = false;
+    for (const Candidate& c : bounds.candidates) {
+      lo = std::min(lo, c.acceleration);
+      hi = std::max(hi, c.acceleration);
+      min_marked |= c.attains_min;
+      max_marked |= c.attains_max;
+    }
+    ASSERT_EQ(bounds.acceleration.lo, lo);
+    ASSERT_EQ(bounds.acceleration.hi, hi);
+    ASSERT_TRUE(min_marked && max_marked);
+    ASSERT_LE(bounds.numerator.lo, bounds.numerator.hi);
+    ASSERT_EQ(*bounds.worst_error,
+              std::max(std::abs(lo - *rc.command.a_des), std::abs(hi - *rc.command.a_des)));
+  }
+}
+
+TEST(Properties, ANegativeNumeratorTakesTheSmallInertiaForTheMinimum) {
+  RandomBoxes boxes(13);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const RandomCase rc = boxes.next();
+    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
+    const Interval n = bounds.numerator;
+    const Interval j = rc.family.inertia;
+    ASSERT_EQ(bounds.acceleration.lo, n.lo < 0 ? n.lo / j.lo : n.lo / j.hi);
+    ASSERT_EQ(bounds.acceleration.hi, n.hi < 0 ? n.hi / j.hi : n.hi / j.lo);
+  }
+}
+
+TEST(Properties, StraightLinesBetweenSweepPointsAreTheExactBand) {
+  RandomBoxes boxes(17);
+  for (int trial = 0; trial < 300; ++trial) {
+    const RandomCase rc = boxes.next();
+    const double v = rc.command.velocity;
+    const auto band = sweep_band(rc.family, v, {-4, 4, 2 + trial % 9});
+    ASSERT_TRUE(band.ok()) << band.error();
+    const Band& b = band.value();
+    ASSERT_TRUE(std::is_sorted(b.a_des.begin(), b.a_des.end()));
+    for (std::size_t i = 0; i + 1 < b.a_des.size(); ++i) {
+      for (const double t : {0.25, 0.5, 0.75}) {
+        const double a = b.a_des[i] + t * (b.a_des[i + 1] - b.a_des[i]);
+        const Interval exact =
+            acceleration_bounds(rc.family, nominal_command(rc.family, v, a).value())
+                .value()
+                .acceleration;
+        const double eps = 1e-12 * (1 + std::abs(exact.lo) + std::abs(exact.hi));
+        ASSERT_NEAR(b.a_min[i] + t * (b.a_min[i + 1] - b.a_min[i]), exact.lo, eps);
+        ASSERT_NEAR(b.a_max[i] + t * (b.a_max[i + 1] - b.a_max[i]), exact.hi, eps);
+      }
+    }
+  }
+}
+
+TEST(Properties, AnInteriorPositionGivesAModelInsideTheBox) {
+  RandomBoxes boxes(19);
+  for (int trial = 0; trial < 5000; ++trial) {
+    const RandomCase rc = boxes.next();
+    const BoxPosition position{boxes.uniform(-1, 1), boxes.uniform(-1, 1), boxes.uniform(-1, 1)};
+    const JointModel model = model_at(rc.family, position).value();
+    const ModelResponse response = model_response(rc.family, rc.command, model).value();
+    ASSERT_TRUE(response.inside_box.all()) << "trial " << trial;
+    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
+    const double eps = slack(rc);
+    ASSERT_GE(response.acceleration, bounds.acceleration.lo - eps);
+    ASSERT_LE(response.acceleration, bounds.acceleration.hi + eps);
+  }
+  const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
+  const JointModel upper = model_at(f, {1, 1, -1}).value();
+  EXPECT_EQ(upper.inertia, f.inertia.hi);
+  EXPECT_EQ(upper.damping, f.damping.hi);
+  EXPECT_EQ(upper.disturbance, f.disturbance.lo);
+}
+
+}  // namespace
+}  // namespace accel

@@ -1,0 +1,188 @@
+// Every number of the lesson, from the shared fixture, through the C++ core.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "accel/bounds.hpp"
+#include "accel/parameters.hpp"
+#include "fixtures.hpp"
+
+namespace accel {
+namespace {
+
+using testing::parameters_from;
+using testing::seed_fixture;
+using testing::six_decimals;
+
+Case resolved(const nlohmann::json& params) {
+  const auto c = resolve_case(parameters_from(params));
+  EXPECT_TRUE(c.ok()) << c.error();
+  return c.value();
+}
+
+End end_named(const std::string& name) { return name == "min" ? End::min : End::max; }
+
+bool has_candidate(const AccelerationBounds& bounds, const nlohmann::json& tag, bool for_min) {
+  for (const Candidate& c : bounds.candidates) {
+    if (c.numerator == end_named(tag[0]) && c.inertia == end_named(tag[1]) &&
+        (for_min ? c.attains_min : c.attains_max)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void expect_interval(Interval value, const nlohmann::json& expected) {
+  EXPECT_EQ(six_decimals(value.lo), expected[0].get<std::string>());
+  EXPECT_EQ(six_decimals(value.hi), expected[1].get<std::string>());
+}
+
+TEST(SeedCases, BoundsMatchTheLesson) {
+  for (const auto& entry : seed_fixture()["cases"]) {
+    if (!entry.contains("expect")) continue;
+    SCOPED_TRACE(entry["name"].get<std::string>());
+    const Case c = resolved(entry["params"]);
+    const auto bounds = acceleration_bounds(c.family, c.command);
+    ASSERT_TRUE(bounds.ok()) << bounds.error();
+    const auto& expect = entry["expect"];
+    EXPECT_EQ(six_decimals(bounds.value().torque), expect["torque"].get<std::string>());
+    expect_interval(bounds.value().numerator, expect["numerator"]);
+    expect_interval(bounds.value().acceleration, expect["acceleration"]);
+    if (expect.contains("worstError")) {
+      ASSERT_TRUE(bounds.value().worst_error.has_value());
+      EXPECT_EQ(six_decimals(*bounds.value().worst_error), expect["worstError"].get<std::string>());
+    } else {
+      EXPECT_FALSE(bounds.value().worst_error.has_value());
+    }
+    if (expect.contains("attainsMin")) {
+      EXPECT_TRUE(has_candidate(bounds.value(), expect["attainsMin"], true));
+      EXPECT_TRUE(has_candidate(bounds.value(), expect["attainsMax"], false));
+    }
+  }
+}
+
+TEST(SeedCases, SelectedModelsMatchTheLesson) {
+  for (const auto& entry : seed_fixture()["cases"]) {
+    if (!entry.contains("selected")) continue;
+    SCOPED_TRACE(entry["name"].get<std::string>());
+    const Case c = resolved(entry["params"]);
+    const auto& selected = entry["selected"];
+    const auto& expect = selected["expect"];
+    JointModel model{};
+    if (selected.contains("position")) {
+      const auto& position = seed_fixture()["positions"][selected["position"].get<std::string>()];
+      const auto at = model_at(c.family, testing::position_from(position));
+      ASSERT_TRUE(at.ok()) << at.error();
+      model = at.value();
+      EXPECT_EQ(six_decimals(model.inertia), expect["j"].get<std::string>());
+      EXPECT_EQ(six_decimals(model.damping), expect["b"].get<std::string>());
+      EXPECT_EQ(six_decimals(model.disturbance), expect["d"].get<std::string>());
+    } else {
+      model = testing::model_from(selected["model"]);
+    }
+    const auto response = model_response(c.family, c.command, model);
+    ASSERT_TRUE(response.ok()) << response.error();
+    EXPECT_EQ(six_decimals(response.value().acceleration),
+              expect["acceleration"].get<std::string>());
+    EXPECT_EQ(six_decimals(*response.value().error), expect["error"].get<std::string>());
+    EXPECT_EQ(response.value().inside_box.all(), expect["insideBox"].get<bool>());
+  }
+}
+
+TEST(SeedCases, ThePresetsGiveTheLessonsRanges) {
+  for (const auto& preset : seed_fixture()["presets"]) {
+    SCOPED_TRACE(preset["name"].get<std::string>());
+    nlohmann::json params = seed_fixture()["defaults"];
+    params.update(preset["set"]);
+    const Case c = resolved(params);
+    const auto bounds = acceleration_bounds(c.family, c.command).value();
+    expect_interval(bounds.acceleration, preset["expect"]["acceleration"]);
+    EXPECT_EQ(six_decimals(*bounds.worst_error), preset["expect"]["worstError"].get<std::string>());
+  }
+}
+
+TEST(SeedCases, InvalidParametersNameTheRuleTheyBreak) {
+  for (const auto& entry : seed_fixture()["errors"]) {
+    const auto c = resolve_case(parameters_from(entry["params"]));
+    ASSERT_FALSE(c.ok()) << entry["message"];
+    EXPECT_EQ(c.error(), entry["message"].get<std::string>());
+  }
+}
+
+TEST(SeedCases, InvalidSweepsPositionsAndModelsAreRejected) {
+  const Case c = resolved(seed_fixture()["defaults"]);
+  for (const auto& entry : seed_fixture()["sweepErrors"]) {
+    const auto& s = entry["sweep"];
+    const auto band =
+        sweep_band(c.family, c.command.velocity,
+                   {s["from"].get<double>(), s["to"].get<double>(), s["points"].get<int>()});
+    ASSERT_FALSE(band.ok());
+    EXPECT_EQ(band.error(), entry["message"].get<std::string>());
+  }
+  for (const auto& entry : seed_fixture()["positionErrors"]) {
+    const auto model = model_at(c.family, testing::position_from(entry["position"]));
+    ASSERT_FALSE(model.ok());
+    EXPECT_EQ(model.error(), entry["message"].get<std::string>());
+  }
+  for (const auto& entry : seed_fixture()["modelErrors"]) {
+    const auto response = model_response(c.family, c.command, testing::model_from(entry["model"]));
+    ASSERT_FALSE(response.ok());
+    EXPECT_EQ(response.error(), entry["message"].get<std::string>());
+  }
+}
+
+TEST(Validation, NonFiniteInputsAreNamed) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(family_from_half_widths({nan, 0.2, 0.2, 0.1, 0.2}).error(),
+            "Jhat must be finite, got nan");
+  EXPECT_EQ(family_from_half_widths({1, 0.2, 0.2, 0.1, inf}).error(), "D must be finite, got inf");
+  EXPECT_EQ(family_from_half_widths({1.5e308, 0.2, 0.9e308, 0.1, 0.2}).error(),
+            "J_max = Jhat + rJ must be finite, got inf");
+  const ModelFamily family = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
+  EXPECT_EQ(nominal_command(family, -inf, 1).error(), "v must be finite, got -inf");
+  EXPECT_EQ(applied_torque(1, nan).error(), "tau must be finite, got nan");
+  EXPECT_EQ(model_response(family, nominal_command(family, 1, 1).value(), {1, -0.5, 0}).error(),
+            "actual B must be >= 0, got -0.5");
+  EXPECT_EQ(model_at(family, {0, nan, 0}).error(), "sB must be in [-1, 1], got nan");
+}
+
+TEST(Validation, ExplicitRangesFollowTheSameRules) {
+  EXPECT_EQ(family_from_ranges({1, 0.2, {0, 1}, {0.1, 0.3}, {-0.2, 0.2}}).error(),
+            "J_min must be > 0, got 0");
+  EXPECT_EQ(family_from_ranges({1, 0.2, {0.8, 1.2}, {-0.1, 0.3}, {-0.2, 0.2}}).error(),
+            "B_min must be >= 0, got -0.1");
+  EXPECT_EQ(family_from_ranges({1, 0.2, {0.8, 1.2}, {0.1, 0.3}, {0.2, -0.2}}).error(),
+            "d_max must be >= d_min = 0.2, got -0.2");
+  ParameterSet mixed = parameters_from(seed_fixture()["defaults"]);
+  mixed.j_min = 0.8;
+  EXPECT_EQ(resolve_case(mixed).error(),
+            "give the box either as half-widths (rJ, rB, dMax) or as ranges "
+            "(jMin, jMax, bMin, bMax, dMin, dMax), not both");
+}
+
+TEST(Sweep, HoldsTheKinksAndAgreesWithThePointBounds) {
+  // Default box, v = 1: N_min = a + 0.2 - 0.3 - 0.2 is zero at a = 0.3 and
+  // N_max = a + 0.2 - 0.1 + 0.2 at a = -0.3.
+  const Case c = resolved(seed_fixture()["defaults"]);
+  const auto band = sweep_band(c.family, 1.0, {-2, 2, 5}, JointModel{1.1, 0.25, -0.1});
+  ASSERT_TRUE(band.ok()) << band.error();
+  const Band& b = band.value();
+  ASSERT_EQ(b.a_des.size(), 7u);
+  EXPECT_NEAR(b.a_des[2], -0.3, 1e-15);
+  EXPECT_NEAR(b.a_des[4], 0.3, 1e-15);
+  for (std::size_t i = 0; i < b.a_des.size(); ++i) {
+    const auto point =
+        acceleration_bounds(c.family, nominal_command(c.family, 1.0, b.a_des[i]).value());
+    EXPECT_EQ(b.a_min[i], point.value().acceleration.lo);
+    EXPECT_EQ(b.a_max[i], point.value().acceleration.hi);
+    EXPECT_EQ(b.nominal[i], b.a_des[i]);
+    EXPECT_NEAR(b.selected[i], (b.a_des[i] * 1 + 0.2 - 0.25 - 0.1) / 1.1, 1e-15);
+  }
+  EXPECT_EQ(b.a_des.front(), -2);
+  EXPECT_EQ(b.a_des.back(), 2);
+}
+
+}  // namespace
+}  // namespace accel
