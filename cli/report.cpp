@@ -34,6 +34,14 @@ std::string outside_parameters(const BoxMembership& inside) {
   return names;
 }
 
+// The fields shared by the full JSON report and the --batch line.
+void write_summary(JsonWriter& json, const AccelerationBounds& bounds) {
+  json.key("torque").number(bounds.torque);
+  json.key("numerator").interval(bounds.numerator);
+  json.key("acceleration").interval(bounds.acceleration);
+  if (bounds.worst_error) json.key("worstError").number(*bounds.worst_error);
+}
+
 }  // namespace
 
 std::string human_report(const Case& c, const AccelerationBounds& bounds,
@@ -79,10 +87,7 @@ std::string json_report(const Case& c, const AccelerationBounds& bounds,
                         const std::optional<SelectedModel>& selected) {
   JsonWriter json;
   json.begin_object();
-  json.key("torque").number(bounds.torque);
-  json.key("numerator").interval(bounds.numerator);
-  json.key("acceleration").interval(bounds.acceleration);
-  if (bounds.worst_error) json.key("worstError").number(*bounds.worst_error);
+  write_summary(json, bounds);
   json.key("candidates").begin_array();
   for (const Candidate& candidate : bounds.candidates) {
     json.begin_object();
@@ -122,10 +127,7 @@ std::string json_report(const Case& c, const AccelerationBounds& bounds,
 std::string batch_line(const AccelerationBounds& bounds) {
   JsonWriter json;
   json.begin_object();
-  json.key("torque").number(bounds.torque);
-  json.key("numerator").interval(bounds.numerator);
-  json.key("acceleration").interval(bounds.acceleration);
-  if (bounds.worst_error) json.key("worstError").number(*bounds.worst_error);
+  write_summary(json, bounds);
   json.end_object();
   return json.str();
 }

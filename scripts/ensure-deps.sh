@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 need=()
 have_pkg() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
-for pkg in cmake g++ clang libgtest-dev nlohmann-json3-dev libgmp-dev emscripten chromium; do
+for pkg in cmake g++ clang libclang-rt-14-dev clang-format libgtest-dev nlohmann-json3-dev libgmp-dev \
+  emscripten chromium; do
   have_pkg "$pkg" || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then

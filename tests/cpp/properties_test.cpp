@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "accel/bounds.hpp"
 
@@ -60,32 +61,38 @@ double slack(const RandomCase& rc) {
   return 1e-13 * scale / rc.family.inertia.lo + 1e-300;
 }
 
-TEST(Properties, EveryModelInTheBoxLiesInsideTheInterval) {
-  RandomBoxes boxes(20261212);
-  for (int trial = 0; trial < 2000; ++trial) {
+// Runs check(case, its bounds, the generator) on count random cases.
+template <typename Check>
+void for_random_cases(unsigned seed, int count, Check check) {
+  RandomBoxes boxes(seed);
+  for (int trial = 0; trial < count; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
     const RandomCase rc = boxes.next();
-    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
-    const Interval a = bounds.acceleration;
-    const double eps = slack(rc);
-    const ModelFamily& f = rc.family;
-    for (int i = 0; i < 200; ++i) {
-      const double j = boxes.uniform(f.inertia.lo, std::nextafter(f.inertia.hi, INFINITY));
-      const double b = boxes.uniform(f.damping.lo, std::nextafter(f.damping.hi, INFINITY));
-      const double d = boxes.uniform(f.disturbance.lo, std::nextafter(f.disturbance.hi, INFINITY));
-      const double value =
-          acceleration_of(rc.command, std::min(j, f.inertia.hi), std::min(b, f.damping.hi),
-                          std::min(d, f.disturbance.hi));
-      ASSERT_GE(value, a.lo - eps) << "trial " << trial;
-      ASSERT_LE(value, a.hi + eps) << "trial " << trial;
-    }
+    check(rc, acceleration_bounds(rc.family, rc.command).value(), boxes);
+    if (::testing::Test::HasFatalFailure()) return;
   }
 }
 
+TEST(Properties, EveryModelInTheBoxLiesInsideTheInterval) {
+  for_random_cases(20261212, 2000,
+                   [](const RandomCase& rc, const AccelerationBounds& bounds, RandomBoxes& boxes) {
+                     const ModelFamily& f = rc.family;
+                     const double eps = slack(rc);
+                     const auto inside = [&](Interval range) {
+                       return std::min(range.hi,
+                                       boxes.uniform(range.lo, std::nextafter(range.hi, INFINITY)));
+                     };
+                     for (int i = 0; i < 200; ++i) {
+                       const double value = acceleration_of(
+                           rc.command, inside(f.inertia), inside(f.damping), inside(f.disturbance));
+                       ASSERT_GE(value, bounds.acceleration.lo - eps);
+                       ASSERT_LE(value, bounds.acceleration.hi + eps);
+                     }
+                   });
+}
+
 TEST(Properties, EachEndpointIsAttainedByACornerOfTheBox) {
-  RandomBoxes boxes(7);
-  for (int trial = 0; trial < 20000; ++trial) {
-    const RandomCase rc = boxes.next();
-    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
+  for_random_cases(7, 20000, [](const RandomCase& rc, const AccelerationBounds& bounds, auto&) {
     const ModelFamily& f = rc.family;
     double corner_min = INFINITY;
     double corner_max = -INFINITY;
@@ -98,17 +105,13 @@ TEST(Properties, EachEndpointIsAttainedByACornerOfTheBox) {
         }
       }
     }
-    const double eps = slack(rc);
-    ASSERT_NEAR(bounds.acceleration.lo, corner_min, eps) << "trial " << trial;
-    ASSERT_NEAR(bounds.acceleration.hi, corner_max, eps) << "trial " << trial;
-  }
+    ASSERT_NEAR(bounds.acceleration.lo, corner_min, slack(rc));
+    ASSERT_NEAR(bounds.acceleration.hi, corner_max, slack(rc));
+  });
 }
 
 TEST(Properties, TheIntervalIsTheExtremeOfTheFourCandidates) {
-  RandomBoxes boxes(11);
-  for (int trial = 0; trial < 20000; ++trial) {
-    const RandomCase rc = boxes.next();
-    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
+  for_random_cases(11, 20000, [](const RandomCase& rc, const AccelerationBounds& bounds, auto&) {
     double lo = INFINITY;
     double hi = -INFINITY;
     bool min_marked = false;
@@ -123,29 +126,25 @@ TEST(Properties, TheIntervalIsTheExtremeOfTheFourCandidates) {
     ASSERT_EQ(bounds.acceleration.hi, hi);
     ASSERT_TRUE(min_marked && max_marked);
     ASSERT_LE(bounds.numerator.lo, bounds.numerator.hi);
-    ASSERT_EQ(*bounds.worst_error,
-              std::max(std::abs(lo - *rc.command.a_des), std::abs(hi - *rc.command.a_des)));
-  }
+    const double a_des = *rc.command.a_des;
+    ASSERT_EQ(*bounds.worst_error, std::max(std::abs(lo - a_des), std::abs(hi - a_des)));
+  });
 }
 
 TEST(Properties, ANegativeNumeratorTakesTheSmallInertiaForTheMinimum) {
-  RandomBoxes boxes(13);
-  for (int trial = 0; trial < 20000; ++trial) {
-    const RandomCase rc = boxes.next();
-    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
+  for_random_cases(13, 20000, [](const RandomCase& rc, const AccelerationBounds& bounds, auto&) {
     const Interval n = bounds.numerator;
     const Interval j = rc.family.inertia;
     ASSERT_EQ(bounds.acceleration.lo, n.lo < 0 ? n.lo / j.lo : n.lo / j.hi);
     ASSERT_EQ(bounds.acceleration.hi, n.hi < 0 ? n.hi / j.hi : n.hi / j.lo);
-  }
+  });
 }
 
 TEST(Properties, StraightLinesBetweenSweepPointsAreTheExactBand) {
-  RandomBoxes boxes(17);
-  for (int trial = 0; trial < 300; ++trial) {
-    const RandomCase rc = boxes.next();
+  int trial = 0;
+  for_random_cases(17, 300, [&](const RandomCase& rc, const AccelerationBounds&, auto&) {
     const double v = rc.command.velocity;
-    const auto band = sweep_band(rc.family, v, {-4, 4, 2 + trial % 9});
+    const auto band = sweep_band(rc.family, v, {-4, 4, 2 + trial++ % 9});
     ASSERT_TRUE(band.ok()) << band.error();
     const Band& b = band.value();
     ASSERT_TRUE(std::is_sorted(b.a_des.begin(), b.a_des.end()));
@@ -161,27 +160,32 @@ TEST(Properties, StraightLinesBetweenSweepPointsAreTheExactBand) {
         ASSERT_NEAR(b.a_max[i] + t * (b.a_max[i + 1] - b.a_max[i]), exact.hi, eps);
       }
     }
-  }
+  });
 }
 
 TEST(Properties, AnInteriorPositionGivesAModelInsideTheBox) {
-  RandomBoxes boxes(19);
-  for (int trial = 0; trial < 5000; ++trial) {
-    const RandomCase rc = boxes.next();
-    const BoxPosition position{boxes.uniform(-1, 1), boxes.uniform(-1, 1), boxes.uniform(-1, 1)};
-    const JointModel model = model_at(rc.family, position).value();
-    const ModelResponse response = model_response(rc.family, rc.command, model).value();
-    ASSERT_TRUE(response.inside_box.all()) << "trial " << trial;
-    const AccelerationBounds bounds = acceleration_bounds(rc.family, rc.command).value();
-    const double eps = slack(rc);
-    ASSERT_GE(response.acceleration, bounds.acceleration.lo - eps);
-    ASSERT_LE(response.acceleration, bounds.acceleration.hi + eps);
-  }
+  for_random_cases(
+      19, 5000, [](const RandomCase& rc, const AccelerationBounds& bounds, RandomBoxes& boxes) {
+        const BoxPosition position{boxes.uniform(-1, 1), boxes.uniform(-1, 1),
+                                   boxes.uniform(-1, 1)};
+        const JointModel model = model_at(rc.family, position).value();
+        const ModelResponse response = model_response(rc.family, rc.command, model).value();
+        ASSERT_TRUE(response.inside_box.all());
+        ASSERT_GE(response.acceleration, bounds.acceleration.lo - slack(rc));
+        ASSERT_LE(response.acceleration, bounds.acceleration.hi + slack(rc));
+      });
+}
+
+TEST(Properties, TheBoxCornersArePositionsPlusAndMinusOne) {
   const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
   const JointModel upper = model_at(f, {1, 1, -1}).value();
   EXPECT_EQ(upper.inertia, f.inertia.hi);
   EXPECT_EQ(upper.damping, f.damping.hi);
   EXPECT_EQ(upper.disturbance, f.disturbance.lo);
+  const JointModel lower = model_at(f, {-1, -1, 1}).value();
+  EXPECT_EQ(lower.inertia, f.inertia.lo);
+  EXPECT_EQ(lower.damping, f.damping.lo);
+  EXPECT_EQ(lower.disturbance, f.disturbance.hi);
 }
 
 }  // namespace
