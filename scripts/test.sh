@@ -5,6 +5,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/ensure-deps.sh
+
+echo "== Formatting (clang-format)"
+git ls-files -z -- '*.cpp' '*.hpp' | xargs -0 -r clang-format --dry-run --Werror
+
 bash scripts/build.sh
 
 echo "== C++ tests (ctest)"

@@ -31,8 +31,10 @@ std::optional<InputError> check_range(const std::string& symbol, Interval range)
   return first_broken(
       [&] { return unless_finite(symbol + "_min", range.lo); },
       [&] { return unless_finite(symbol + "_max", range.hi); },
-      [&] {
-        return unless(range.lo <= range.hi,
+      [&]() -> std::optional<InputError> {
+        // The rule quotes a number: format it only when the rule is broken.
+        if (range.lo <= range.hi) return std::nullopt;
+        return unless(false,
                       symbol + "_max must be >= " + symbol + "_min = " + shortest_text(range.lo),
                       range.hi);
       });

@@ -1,0 +1,154 @@
+// What the API does with input it cannot use: each mistake is an
+// AccelInputError naming it, never a NaN, an abort or a stale module.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+
+import { loadCore, AccelInputError } from '../../web/api/index.mjs';
+import { fixtures } from './fixtures.mjs';
+
+const core = await loadCore();
+const { defaults } = fixtures;
+const ranges = fixtures.cases.find((c) => 'jMin' in c.params).params;
+const model = { j: 1.1, b: 0.25, d: -0.1 };
+const range = { from: -2, to: 2, points: 5 };
+const position = { sJ: 0.5, sB: 0.5, sD: -0.5 };
+const expectedAcceleration = [0.5833333333333334, 1.6249999999999998];
+
+function throwsWith(call, message) {
+  assert.throws(call, (error) =>
+    error instanceof AccelInputError && error.name === 'AccelInputError' && error.message === message);
+}
+
+// Every function that takes the parameters, with valid other arguments.
+const calls = [
+  (p) => core.bounds(p),
+  (p) => core.sweep(p, range),
+  (p) => core.actual(p, model),
+  (p) => core.selectedModel(p, position),
+];
+const nonNumbers = [
+  ['1', 'string'], [null, 'null'], [true, 'boolean'], [{}, 'object'], [[1], 'object'],
+  [1n, 'bigint'], [() => 1, 'function'], [Symbol('x'), 'symbol'], [new Number(1), 'object'],
+];
+
+test('a parameter that is not a number is named, in every function', () => {
+  for (const params of [defaults, ranges]) {
+    for (const key of Object.keys(params)) {
+      for (const [value, type] of nonNumbers) {
+        for (const call of calls) {
+          throwsWith(() => call({ ...params, [key]: value }), `${key} must be a number, got ${type}`);
+        }
+      }
+    }
+  }
+});
+
+test('the nested arguments name their keys too', () => {
+  for (const [value, type] of nonNumbers) {
+    throwsWith(() => core.actual(defaults, { ...model, j: value }), `model j must be a number, got ${type}`);
+    throwsWith(() => core.sweep(defaults, { ...range, to: value }), `sweep to must be a number, got ${type}`);
+    throwsWith(() => core.sweep(defaults, { ...range, model: { ...model, d: value } }),
+      `model d must be a number, got ${type}`);
+    throwsWith(() => core.selectedModel(defaults, { ...position, sB: value }),
+      `position sB must be a number, got ${type}`);
+  }
+});
+
+test('NaN and infinities are numbers, and the core says they must be finite', () => {
+  throwsWith(() => core.bounds({ ...defaults, v: NaN }), 'v must be finite, got nan');
+  throwsWith(() => core.bounds({ ...defaults, jHat: Infinity }), 'Jhat must be finite, got inf');
+  throwsWith(() => core.bounds({ ...ranges, dMin: -Infinity }), 'd_min must be finite, got -inf');
+  throwsWith(() => core.actual(defaults, { ...model, b: NaN }), 'actual B must be finite, got nan');
+  throwsWith(() => core.sweep(defaults, { ...range, from: -Infinity }), 'sweep from must be finite, got -inf');
+});
+
+test('an unknown key is named: typos are not ignored', () => {
+  for (const call of calls) {
+    for (const key of ['rj', 'JHat', 'a_des', 'tau', 'dmax', 'v ', '']) {
+      throwsWith(() => call({ ...defaults, [key]: 1 }), `unknown parameter ${key}`);
+      throwsWith(() => call({ ...defaults, [key]: undefined }), `unknown parameter ${key}`);
+    }
+  }
+  throwsWith(() => core.actual(defaults, { ...model, J: 1 }), 'unknown model key J');
+  throwsWith(() => core.sweep(defaults, { ...range, pts: 3 }), 'unknown sweep key pts');
+  throwsWith(() => core.sweep(defaults, { ...range, model: { ...model, x: 0 } }), 'unknown model key x');
+  throwsWith(() => core.selectedModel(defaults, { ...position, sj: 0 }), 'unknown position key sj');
+});
+
+test('a missing key is reported by the core, also when given as undefined', () => {
+  const missing = (params, key) => {
+    const { [key]: _, ...rest } = params;
+    return [rest, { ...rest, [key]: undefined }];
+  };
+  for (const key of Object.keys(defaults)) {
+    const message = key === 'aDes' ? 'missing parameter aDes (or torque)' : `missing parameter ${key}`;
+    for (const params of missing(defaults, key)) throwsWith(() => core.bounds(params), message);
+  }
+  for (const key of ['jMin', 'jMax', 'bMin', 'bMax', 'dMin', 'dMax']) {
+    for (const params of missing(ranges, key)) {
+      throwsWith(() => core.bounds(params), `missing parameter ${key}`);
+    }
+  }
+  for (const params of missing(defaults, 'v')) {
+    throwsWith(() => core.sweep(params, range), 'missing parameter v');
+    throwsWith(() => core.actual(params, model), 'missing parameter v');
+  }
+  for (const key of ['j', 'b', 'd']) {
+    for (const m of missing(model, key)) throwsWith(() => core.actual(defaults, m), `missing model key ${key}`);
+  }
+  for (const key of ['from', 'to', 'points']) {
+    for (const r of missing(range, key)) throwsWith(() => core.sweep(defaults, r), `missing sweep key ${key}`);
+  }
+  for (const p of missing(position, 'sD')) {
+    throwsWith(() => core.selectedModel(defaults, p), 'missing position key sD');
+  }
+  throwsWith(() => core.bounds({ ...defaults, jMin: 0.8 }), 'give the box either as half-widths ' +
+    '(rJ, rB, dMax) or as ranges (jMin, jMax, bMin, bMax, dMin, dMax), not both');
+});
+
+test('every argument must be an object', () => {
+  for (const [value, type] of [[undefined, 'undefined'], [null, 'null'], [1, 'number'], ['x', 'string']]) {
+    for (const call of calls) throwsWith(() => call(value), `parameters must be an object, got ${type}`);
+    throwsWith(() => core.sweep(defaults, value), `sweep must be an object, got ${type}`);
+    throwsWith(() => core.actual(defaults, value), `model must be an object, got ${type}`);
+    throwsWith(() => core.selectedModel(defaults, value), `position must be an object, got ${type}`);
+    if (value !== undefined) {
+      throwsWith(() => core.sweep(defaults, { ...range, model: value }), `model must be an object, got ${type}`);
+    }
+  }
+});
+
+test('sweep points must be an integer within the core limit', () => {
+  const printed = [[2.5, '2.5'], [NaN, 'nan'], [Infinity, 'inf'], [1e10, '1e+10'], [-3e9, '-3e+09']];
+  for (const [points, text] of printed) {
+    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points must be an integer, got ${text}`);
+  }
+  throwsWith(() => core.sweep(defaults, { ...range, points: 10_000_001 }),
+    'sweep points must be <= 10000000, got 10000001');
+});
+
+test('the module stays usable after every kind of error', () => {
+  assert.throws(() => core.bounds({ ...defaults, jHat: 'x' }), AccelInputError);
+  assert.throws(() => core.sweep(defaults, { ...range, points: 10_000_001 }), AccelInputError);
+  assert.throws(() => core.actual(defaults, null), AccelInputError);
+  assert.throws(() => core.bounds({ ...defaults, jHat: 1e300, aDes: 1e300 }), AccelInputError);
+  assert.deepEqual(core.bounds(defaults).acceleration, expectedAcceleration);
+  assert.equal(core.sweep(defaults, range).aDes.length, 7);
+});
+
+test('loadCore takes the wasm bytes or where to read them, and rejects unknown options', async () => {
+  const wasmUrl = new URL('../../build/wasm/accel_core.wasm', import.meta.url);
+  for (const options of [
+    { wasmBinary: readFileSync(wasmUrl) },
+    { wasmUrl },
+    { wasmUrl: wasmUrl.href },
+    { wasmUrl: wasmUrl.pathname },
+  ]) {
+    assert.deepEqual((await loadCore(options)).bounds(defaults).acceleration, expectedAcceleration);
+  }
+  await assert.rejects(loadCore({ wasmURL: wasmUrl }), {
+    name: 'TypeError',
+    message: 'unknown loadCore option wasmURL',
+  });
+});

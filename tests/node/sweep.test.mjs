@@ -1,0 +1,103 @@
+// The band over requested accelerations: its grid, its kinks, its agreement
+// with single bounds, and its arrays surviving the heap's growth.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { loadCore } from '../../web/api/index.mjs';
+import { fixtures, sixDecimals } from './fixtures.mjs';
+
+const core = await loadCore();
+const { defaults } = fixtures;
+const model = { j: 1.1, b: 0.25, d: -0.1 };
+
+// The requests where N_min or N_max is zero: N = Jhat a + Bhat v - B v + d.
+function kinks(params) {
+  const { jHat, bHat, v } = params;
+  const { damping, disturbance } = core.bounds(params).box;
+  const withB = damping.map((b) => -b * v);
+  const offsets = [Math.min(...withB) + disturbance[0], Math.max(...withB) + disturbance[1]];
+  return offsets.map((offset) => -(bHat * v + offset) / jHat);
+}
+
+function assertBand(params, range, band) {
+  const { aDes, lo, hi, nominal } = band;
+  for (const values of [aDes, lo, hi, nominal]) {
+    assert.ok(values instanceof Float64Array);
+    assert.equal(values.length, aDes.length);
+  }
+  assert.equal(aDes[0], range.from);
+  assert.equal(aDes[aDes.length - 1], range.to);
+  for (let i = 1; i < aDes.length; ++i) assert.ok(aDes[i - 1] < aDes[i], `aDes rises at ${i}`);
+  for (let i = 0; i < aDes.length; ++i) assert.ok(lo[i] <= hi[i], `lo <= hi at ${aDes[i]}`);
+  assert.deepEqual(nominal, aDes);
+  // The grid, plus the kinks that fall between its points.
+  assert.ok(aDes.length >= range.points && aDes.length <= range.points + 2);
+  for (const kink of kinks(params)) {
+    if (kink > range.from && kink < range.to) assert.ok(aDes.includes(kink), `kink ${kink}`);
+  }
+}
+
+for (const v of [1, -2, 0]) {
+  test(`the band at v = ${v} is the bounds at each request`, () => {
+    const params = { ...defaults, v };
+    const range = { from: -2, to: 2, points: 401, model };
+    const band = core.sweep(params, range);
+    assertBand(params, range, band);
+    for (let i = 0; i < band.aDes.length; ++i) {
+      const request = { ...params, aDes: band.aDes[i] };
+      assert.deepEqual(core.bounds(request).acceleration, [band.lo[i], band.hi[i]]);
+      assert.equal(band.selected[i], core.actual(request, model).acceleration);
+    }
+  });
+}
+
+test('the kinks of the default box are at a_des = -0.3 and +0.3', () => {
+  const { aDes, lo, hi } = core.sweep(defaults, { from: -2, to: 2, points: 5 });
+  const requests = ['-2.000000', '-1.000000', '-0.300000', '0.000000', '0.300000', '1.000000', '2.000000'];
+  assert.deepEqual([...aDes].map(sixDecimals), requests);
+  // tau = -0.1 at -0.3 gives N_max = -0.1 - 0.1 + 0.2 = 0; tau = 0.5 at +0.3, N_min = 0.5 - 0.3 - 0.2.
+  assert.equal(sixDecimals(hi[2]), '0.000000');
+  assert.equal(sixDecimals(lo[4]), '0.000000');
+});
+
+test('aDes and torque in the parameters are ignored; the selected line only with a model', () => {
+  const { aDes, ...state } = defaults;
+  const range = { from: -1, to: 3, points: 9 };
+  const band = core.sweep(state, range);
+  assert.equal('selected' in band, false);
+  assert.deepEqual(core.sweep({ ...state, aDes: 7 }, range), band);
+  assert.deepEqual(core.sweep({ ...state, torque: -3 }, range), band);
+  assert.deepEqual(core.sweep({ ...state, aDes: 1, torque: 2 }, range), band);
+});
+
+test('the exact nominal model collapses the band onto the nominal and selected lines', () => {
+  const params = { ...defaults, rJ: 0, rB: 0, dMax: 0 };
+  const selected = core.selectedModel(params, fixtures.positions.interior);
+  const band = core.sweep(params, { from: -2, to: 2, points: 41, model: selected });
+  for (let i = 0; i < band.aDes.length; ++i) {
+    const expected = sixDecimals(band.aDes[i]);
+    assert.deepEqual([band.lo[i], band.hi[i], band.selected[i]].map(sixDecimals),
+      [expected, expected, expected]);
+  }
+});
+
+test('arrays are copies that survive the heap growing, and a 5e6-point band is right', () => {
+  const range = { from: -2, to: 2, points: 1001, model };
+  const small = core.sweep(defaults, range);
+  const before = small.lo.slice();
+  const heapBefore = core.memoryUsage().heapBytes;
+
+  const bigRange = { from: -3, to: 3, points: 5_000_000, model };
+  const big = core.sweep(defaults, bigRange);
+  assert.ok(core.memoryUsage().heapBytes > heapBefore, 'the big band grows the heap');
+  assert.deepEqual(small.lo, before);
+  assert.deepEqual(core.sweep(defaults, range), small);
+
+  assert.equal(big.aDes.length, 5_000_002);
+  assertBand(defaults, bigRange, big);
+  for (let i = 0; i < big.aDes.length; i += 99_991) {
+    const request = { ...defaults, aDes: big.aDes[i] };
+    assert.deepEqual(core.bounds(request).acceleration, [big.lo[i], big.hi[i]]);
+    assert.equal(big.selected[i], core.actual(request, model).acceleration);
+  }
+});
