@@ -14,7 +14,10 @@ Result<ParameterSet> parameters_of(const std::vector<JsonField>& fields) {
     if (!slot) return InputError{"unknown parameter " + field.key};
     if (parameters.*slot) return InputError{"duplicate parameter " + field.key};
     const double* value = std::get_if<double>(&field.value);
-    if (!value) return InputError{field.key + " must be a number"};
+    if (!value) {
+      const char* type = std::holds_alternative<bool>(field.value) ? "boolean" : "string";
+      return InputError{field.key + " must be a number, got " + type};
+    }
     parameters.*slot = *value;
   }
   return parameters;
