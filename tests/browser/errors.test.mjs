@@ -1,0 +1,134 @@
+// Bad input: a value that breaks a rule shows the core's message beside its
+// control, the plot shows no band (never a stale one), and the lab recovers
+// when the value is fixed. A bad link opens the defaults with a note.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+import { datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+
+const defaults = fixtures.defaults;
+const messageOf = (params) => fixtures.errors.find((e) => Object.entries(params)
+  .every(([key, value]) => e.params[key] === value) && Object.keys(e.params).length === 7)?.message;
+
+// What a student sees of one control and of the plot.
+async function look(page, key) {
+  return {
+    message: await page.textContent(`#${key}-message`),
+    role: await page.getAttribute(`#${key}-message`, 'role'),
+    invalid: await page.getAttribute(`#${key}-box`, 'aria-invalid'),
+    band: (await datasets(page)).a_max.length,
+    emptyNote: await page.isVisible('#plot-empty'),
+    acceleration: (await readouts(page)).acceleration.value,
+  };
+}
+
+let lab;
+before(async () => { lab = await startLab(); });
+after(async () => { await lab?.close(); });
+
+for (const [key, bad] of [['rJ', 1], ['rB', 0.3], ['rJ', -0.1], ['dMax', -1]]) {
+  test(`${key} = ${bad}: the core's message beside ${key}, no band, then recovery`, async () => {
+    const page = await openLab(lab);
+    const message = messageOf({ [key]: bad });
+    assert.ok(message, 'the fixture has this error');
+    await page.fill(`#${key}-box`, String(bad));
+    assert.deepEqual(await look(page, key), {
+      message, role: 'alert', invalid: 'true', band: 0, emptyNote: true, acceleration: '',
+    });
+    assert.equal((await readouts(page)).acceleration.text, '—');
+
+    await page.fill(`#${key}-box`, String(defaults[key]));
+    const { band, ...recovered } = await look(page, key);
+    assert.deepEqual(recovered, {
+      message: '', role: 'alert', invalid: 'false', emptyNote: false, acceleration: exactBounds(defaults).acceleration,
+    });
+    assert.ok(band > 200);
+    assert.deepEqual(page.problems, []);
+    await page.close();
+  });
+}
+
+test('moving the r_J slider past Jhat breaks the box, moving it back recovers', async () => {
+  const page = await openLab(lab);
+  const slider = page.locator('#rJ-slider');
+  await slider.fill('1.2');
+  assert.match(await page.textContent('#rJ-message'), /^J_min = Jhat - rJ must be > 0, got /);
+  assert.equal((await datasets(page)).a_max.length, 0);
+  await slider.fill('0.2');
+  assert.equal(await page.textContent('#rJ-message'), '');
+  assert.deepEqual((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', async () => {
+  const page = await openLab(lab);
+  await page.fill('#jHat-box', '0.2');
+  assert.equal(await page.textContent('#jHat-message'), 'J_min = Jhat - rJ must be > 0, got 0');
+  assert.equal(await page.textContent('#rJ-message'), '');
+  assert.equal(await page.getAttribute('#rJ-box', 'aria-invalid'), 'true');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('an empty number box asks for a number and removes the band', async () => {
+  const page = await openLab(lab);
+  await page.fill('#v-box', '');
+  assert.equal(await page.textContent('#v-message'), 'Enter a number.');
+  assert.equal((await datasets(page)).a_max.length, 0);
+  await page.fill('#v-box', '-2');
+  assert.equal(await page.textContent('#v-message'), '');
+  assert.equal((await readouts(page)).acceleration.value, exactBounds({ ...defaults, v: -2 }).acceleration);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('an empty sweep range keeps the readouts but draws no band', async () => {
+  const page = await openLab(lab);
+  await page.fill('#aFrom-box', '1');
+  await page.fill('#aTo-box', '1');
+  const messages = await page.$$eval('.sweep .control-message', (elements) => elements.map((e) => e.textContent).join(''));
+  assert.equal(messages, fixtures.sweepErrors.find((e) => e.sweep.from === 1).message);
+  assert.equal((await datasets(page)).a_max.length, 0);
+  assert.equal((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);
+  await page.fill('#aTo-box', '2');
+  assert.ok((await datasets(page)).a_max.length > 100);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('a position outside [-1, 1] drops the selected model but keeps the band', async () => {
+  const page = await openLab(lab);
+  await page.fill('#sJ-box', '2');
+  assert.equal(await page.textContent('#sJ-message'), fixtures.positionErrors[0].message);
+  const sets = await datasets(page);
+  assert.ok(sets.a_max.length > 200);
+  assert.equal(sets['selected a'].length, 0);
+  const shown = await readouts(page);
+  assert.equal(shown['selected-acceleration'].text, '—');
+  assert.equal(shown.acceleration.value, exactBounds(defaults).acceleration);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('a link that breaks a rule opens on that case with the message', async () => {
+  const page = await openLab(lab, '?rJ=1');
+  assert.equal(await page.textContent('#rJ-message'), messageOf({ rJ: 1 }));
+  assert.equal(await page.inputValue('#rJ-box'), '1');
+  assert.equal((await datasets(page)).a_max.length, 0);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('garbage in the link gives a note and the defaults, never a blank page', async () => {
+  const page = await openLab(lab, '?jHat=abc&rJ=&v=1e999&preset=nonsense&colour=red&aDes=-1');
+  const note = await page.textContent('#url-note');
+  assert.ok(await page.isVisible('#url-note'));
+  for (const part of ['jHat="abc"', 'rJ=""', 'v="1e999"', 'unknown preset "nonsense"', 'unknown parameter "colour"']) {
+    assert.ok(note.includes(part), `note mentions ${part}: ${note}`);
+  }
+  // The usable value is kept; the rest are the defaults.
+  assert.equal((await readouts(page)).acceleration.value, exactBounds({ ...defaults, aDes: -1 }).acceleration);
+  assert.ok((await datasets(page)).a_max.length > 200);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});

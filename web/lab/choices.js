@@ -1,0 +1,46 @@
+// The named choices: preset buttons, the selected-model position radios and
+// the reset button. Which one is active is read back from the state, so a
+// slider that leaves a preset also releases its button.
+import { INITIAL_STATE } from './quantities.js';
+import { POSITIONS, PRESETS, matchingPosition, matchingPreset, presetParameters, presetSlug } from './presets.js';
+
+export function createChoices({ presetList, positionList, resetButton }, state) {
+  const presetButtons = PRESETS.map((preset) => {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'preset';
+    button.textContent = preset.name;
+    button.dataset.preset = presetSlug(preset);
+    button.addEventListener('click', () => state.set(presetParameters(preset)));
+    presetList.append(button);
+    return { preset, button };
+  });
+
+  const positionRadios = POSITIONS.map((position, index) => {
+    const label = document.createElement('label');
+    label.className = 'position';
+    const radio = document.createElement('input');
+    radio.type = 'radio';
+    radio.name = 'position';
+    radio.value = String(index);
+    radio.addEventListener('change', () => state.set(position.at));
+    const name = document.createElement('span');
+    name.textContent = position.name;
+    label.append(radio, name);
+    positionList.append(label);
+    return { position, radio };
+  });
+
+  resetButton.addEventListener('click', () => state.set(INITIAL_STATE));
+
+  return {
+    sync(current) {
+      const preset = matchingPreset(current);
+      for (const { preset: candidate, button } of presetButtons) {
+        button.setAttribute('aria-pressed', String(candidate === preset));
+      }
+      const position = matchingPosition(current);
+      for (const { position: candidate, radio } of positionRadios) radio.checked = candidate === position;
+    },
+  };
+}

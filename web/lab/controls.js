@@ -1,0 +1,108 @@
+// Labelled controls for numeric quantities: a slider and a number box kept in
+// sync (drag for a feel, type for a precise value), the unit, and a slot for
+// the core's message when the value breaks a rule.
+import { QUANTITIES } from './quantities.js';
+
+function fillSymbol(element, symbol) {
+  if (!symbol) {
+    element.querySelector('.symbol').remove();
+    return;
+  }
+  element.querySelector('.symbol-base').textContent = symbol[0];
+  element.querySelector('sub').textContent = symbol[1];
+}
+
+function buildControl(template, key, onInput) {
+  const spec = QUANTITIES[key];
+  const root = template.content.firstElementChild.cloneNode(true);
+  const label = root.querySelector('label');
+  const slider = root.querySelector('input[type="range"]');
+  const box = root.querySelector('input[type="number"]');
+  const message = root.querySelector('.control-message');
+  const ids = { label: `${key}-label`, slider: `${key}-slider`, box: `${key}-box`, message: `${key}-message` };
+
+  root.dataset.key = key;
+  fillSymbol(label, spec.symbol);
+  label.querySelector('.control-name').textContent = spec.name;
+  label.id = ids.label;
+  root.querySelector('.unit').textContent = spec.unit.text;
+  message.id = ids.message;
+  box.id = ids.box;
+  box.step = String(spec.step);
+  box.setAttribute('aria-labelledby', ids.label);
+  box.setAttribute('aria-describedby', ids.message);
+  // valueAsNumber is NaN for an empty or half-typed box; the state keeps
+  // it, so the band disappears instead of showing the previous value.
+  box.addEventListener('input', () => onInput(key, box.valueAsNumber));
+
+  const inputs = [box];
+  if (spec.slider === false) {
+    slider.remove();
+    label.htmlFor = ids.box;
+  } else {
+    slider.id = ids.slider;
+    label.htmlFor = ids.slider;
+    slider.step = String(spec.step);
+    if (spec.min !== undefined) Object.assign(slider, { min: String(spec.min), max: String(spec.max) });
+    slider.setAttribute('aria-describedby', ids.message);
+    slider.addEventListener('input', () => onInput(key, slider.valueAsNumber));
+    inputs.push(slider);
+  }
+  return { key, spec, root, slider: spec.slider === false ? null : slider, box, message, inputs };
+}
+
+function syncControl(control, state) {
+  const value = state[control.key];
+  const { slider, box, spec } = control;
+  // Rewriting the box while its text already means this value would move the
+  // caret and eat a trailing "0" the student is typing.
+  if (!Object.is(box.valueAsNumber, value)) box.value = Number.isNaN(value) ? '' : String(value);
+  if (!slider) return;
+  if (spec.rangeKeys) {
+    const [min, max] = spec.rangeKeys.map((key) => state[key]);
+    if (min < max) Object.assign(slider, { min: String(min), max: String(max) });
+  }
+  if (Number.isFinite(value)) slider.value = String(value);
+  slider.setAttribute('aria-valuetext', Number.isFinite(value) ? `${value} ${spec.unit.spoken}`.trim() : 'not a number');
+}
+
+export function createControls(template, onInput) {
+  const controls = new Map();
+  return {
+    // Builds the controls for keys into container, in that order.
+    mount(container, keys) {
+      for (const key of keys) {
+        const control = buildControl(template, key, onInput);
+        controls.set(key, control);
+        container.append(control.root);
+      }
+    },
+    sync(state) {
+      for (const control of controls.values()) syncControl(control, state);
+    },
+    // Puts each message beside the control it names that the student touched
+    // last (or the last one it names), marks every named control invalid, and
+    // returns the messages that name no control.
+    showErrors(errors, lastEdited) {
+      const messages = new Map();
+      const invalid = new Set();
+      const unplaced = [];
+      for (const { message, keys } of errors) {
+        const named = keys.filter((key) => controls.has(key));
+        if (named.length === 0) {
+          unplaced.push(message);
+          continue;
+        }
+        const target = named.includes(lastEdited) ? lastEdited : named.at(-1);
+        messages.set(target, [...(messages.get(target) ?? []), message]);
+        named.forEach((key) => invalid.add(key));
+      }
+      for (const [key, control] of controls) {
+        control.message.textContent = (messages.get(key) ?? []).join(' ');
+        control.root.classList.toggle('is-invalid', invalid.has(key));
+        control.inputs.forEach((input) => input.setAttribute('aria-invalid', String(invalid.has(key))));
+      }
+      return unplaced;
+    },
+  };
+}

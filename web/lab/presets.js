@@ -1,0 +1,44 @@
+// The named setups: the lesson's presets (parameter changes from the default
+// example) and the named positions of the selected actual model in the box.
+import { INITIAL_STATE, PARAMETER_KEYS, POSITION_KEYS, pick } from './quantities.js';
+
+export const PRESETS = [
+  { name: 'Default example', set: {} },
+  { name: 'Negative acceleration', set: { aDes: -1 } },
+  { name: 'Zero acceleration command', set: { aDes: 0 } },
+  { name: 'Inertia uncertainty only', set: { rB: 0, dMax: 0 } },
+  { name: 'Exact nominal model', set: { rJ: 0, rB: 0, dMax: 0 } },
+];
+
+// -1 is the lower end of a range, +1 the upper; the seed's interior example
+// J = 1.1, B = 0.25, d = -0.1 sits at (0.5, 0.5, -0.5) of the default box.
+export const POSITIONS = [
+  { name: 'Interior example', at: { sJ: 0.5, sB: 0.5, sD: -0.5 } },
+  { name: 'Upper-parameter example', at: { sJ: 1, sB: 1, sD: -1 } },
+  { name: 'Lower-parameter example', at: { sJ: -1, sB: -1, sD: 1 } },
+  { name: 'Nominal model', at: { sJ: 0, sB: 0, sD: 0 } },
+];
+
+// A preset fixes the model and the command; the selected position and the
+// sweep stay as the student left them.
+export function presetParameters(preset) {
+  return { ...pick(INITIAL_STATE, PARAMETER_KEYS), ...preset.set };
+}
+
+const sameValues = (state, values) => Object.entries(values).every(([key, value]) => state[key] === value);
+
+export function matchingPreset(state) {
+  return PRESETS.find((preset) => sameValues(state, presetParameters(preset)));
+}
+
+export function matchingPosition(state) {
+  return POSITIONS.find((position) => sameValues(pick(state, POSITION_KEYS), position.at));
+}
+
+// URLs name presets loosely: "Negative acceleration", "negative-acceleration".
+const slug = (text) => text.trim().toLowerCase().replace(/[^a-z0-9]+/g, '-');
+export const presetSlug = (preset) => slug(preset.name);
+
+export function findPreset(text) {
+  return PRESETS.find((preset) => presetSlug(preset) === slug(text));
+}

@@ -1,0 +1,51 @@
+// The lab's adjustable quantities: one definition per control, read by the
+// controls, the URL reader and the reset, so a range or a default lives in
+// one place. Keys are the JS API's parameter names (and the URL's).
+
+// The core's parameters, passed to it as they are.
+export const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
+// The selected model's relative position in the box, each in [-1, 1].
+export const POSITION_KEYS = ['sJ', 'sB', 'sD'];
+// The requested-acceleration range of the plot.
+export const SWEEP_KEYS = ['aFrom', 'aTo'];
+export const STATE_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS];
+
+// Enough points for smooth lines; the core adds the kinks exactly.
+export const SWEEP_POINTS = 201;
+
+const UNITS = {
+  inertia: { text: 'kg·m²', spoken: 'kilogram square metres' },
+  damping: { text: 'N·m·s/rad', spoken: 'newton metre seconds per radian' },
+  torque: { text: 'N·m', spoken: 'newton metres' },
+  velocity: { text: 'rad/s', spoken: 'radians per second' },
+  acceleration: { text: 'rad/s²', spoken: 'radians per second squared' },
+  none: { text: '', spoken: '' },
+};
+
+// symbol: [base, subscript], the lesson's notation (e.g. r_J), or null.
+// slider: false marks a control typed only, with no natural range.
+export const QUANTITIES = {
+  jHat: { symbol: ['Ĵ', ''], name: 'nominal inertia', unit: UNITS.inertia, min: 0.1, max: 3, step: 0.01, initial: 1 },
+  rJ: { symbol: ['r', 'J'], name: 'inertia half-width', unit: UNITS.inertia, min: 0, max: 1.5, step: 0.01, initial: 0.2 },
+  bHat: { symbol: ['B̂', ''], name: 'nominal damping', unit: UNITS.damping, min: 0, max: 1, step: 0.01, initial: 0.2 },
+  rB: { symbol: ['r', 'B'], name: 'damping half-width', unit: UNITS.damping, min: 0, max: 0.5, step: 0.01, initial: 0.1 },
+  dMax: { symbol: ['D', ''], name: 'disturbance bound', unit: UNITS.torque, min: 0, max: 1, step: 0.01, initial: 0.2 },
+  v: { symbol: ['v', ''], name: 'joint velocity', unit: UNITS.velocity, min: -3, max: 3, step: 0.05, initial: 1 },
+  // Its slider spans the plotted sweep (rangeKeys), so the marker stays on the plot.
+  aDes: { symbol: ['a', 'des'], name: 'requested acceleration', unit: UNITS.acceleration, rangeKeys: ['aFrom', 'aTo'], step: 0.05, initial: 1 },
+  sJ: { symbol: ['s', 'J'], name: 'inertia position', unit: UNITS.none, min: -1, max: 1, step: 0.05, initial: 0.5 },
+  sB: { symbol: ['s', 'B'], name: 'damping position', unit: UNITS.none, min: -1, max: 1, step: 0.05, initial: 0.5 },
+  sD: { symbol: ['s', 'D'], name: 'disturbance position', unit: UNITS.none, min: -1, max: 1, step: 0.05, initial: -0.5 },
+  aFrom: { symbol: null, name: 'sweep from', unit: UNITS.acceleration, step: 0.5, initial: -2, slider: false },
+  aTo: { symbol: null, name: 'sweep to', unit: UNITS.acceleration, step: 0.5, initial: 2, slider: false },
+};
+
+export const UNIT_TEXT = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.text]));
+
+export const INITIAL_STATE = Object.freeze(
+  Object.fromEntries(STATE_KEYS.map((key) => [key, QUANTITIES[key].initial])),
+);
+
+export function pick(state, keys) {
+  return Object.fromEntries(keys.map((key) => [key, state[key]]));
+}
