@@ -1,5 +1,8 @@
 add_library(accel_core
   src/bounds.cpp
+  src/certified.cpp
+  src/decimal_text.cpp
+  src/expansion.cpp
   src/number_text.cpp
   src/parameters.cpp
 )

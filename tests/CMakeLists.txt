@@ -18,3 +18,10 @@ accel_test(seed_cases_test cpp/seed_cases_test.cpp cpp/fixtures.cpp)
 accel_test(properties_test cpp/properties_test.cpp)
 accel_test(cli_test cpp/cli_test.cpp cpp/fixtures.cpp)
 add_dependencies(cli_test accel-bounds)
+
+# Certified bounds against an exact rational reference (GMP).
+accel_test(certified_test cpp/certified_test.cpp)
+target_link_libraries(certified_test PRIVATE gmpxx gmp)
+accel_test(decimal_text_test cpp/decimal_text_test.cpp)
+target_link_libraries(decimal_text_test PRIVATE gmpxx gmp)
+accel_test(number_text_test cpp/number_text_test.cpp)

@@ -1,0 +1,93 @@
+// libFuzzer target (scripts/fuzz.sh): arbitrary bytes as doubles for a
+// parameter set, or as a decimal text. A certified bound must enclose the
+// exact rational answer, and be tightest where it claims to be; a decimal
+// interval must be the tightest around the decimal. Any violation aborts.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
+
+#include "../cpp/exact_reference.hpp"
+#include "accel/certified.hpp"
+#include "accel/decimal_text.hpp"
+
+namespace {
+
+namespace ref = accel::reference;
+
+[[noreturn]] void fail(const std::string& what) {
+  std::fprintf(stderr, "certified_fuzz: %s\n", what.c_str());
+  std::abort();
+}
+
+class Bytes {
+ public:
+  Bytes(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+  double next() {
+    double x = 0;
+    if (size_ >= sizeof x) {
+      std::memcpy(&x, data_, sizeof x);
+      data_ += sizeof x;
+      size_ -= sizeof x;
+    }
+    return x;
+  }
+
+ private:
+  const std::uint8_t* data_;
+  std::size_t size_;
+};
+
+void check_bounds(bool half_widths, bool nominal, Bytes bytes) {
+  accel::ParameterSet p;
+  // Magnitudes where the rules need them, so that most inputs are accepted.
+  const auto positive = [&] { return std::fabs(bytes.next()); };
+  p.j_hat = positive();
+  p.b_hat = positive();
+  if (half_widths) {
+    p.r_j = positive();
+    p.r_b = positive();
+    p.d_max = positive();
+  } else {
+    p.j_min = positive();
+    p.j_max = *p.j_min + positive();
+    p.b_min = positive();
+    p.b_max = *p.b_min + positive();
+    p.d_min = bytes.next();
+    p.d_max = *p.d_min + positive();
+  }
+  p.velocity = bytes.next();
+  (nominal ? p.a_des : p.torque) = bytes.next();
+
+  const auto result = certified_bounds(accel::IntervalParameterSet::points(p));
+  if (!result.ok()) return;
+  const auto wrong =
+      ref::violation(result.value(), ref::exact_bounds(ref::exact_parameters(p)), true);
+  if (!wrong.empty()) fail(wrong);
+}
+
+void check_decimal(std::string_view text) {
+  const auto interval = accel::decimal_interval(text);
+  if (!interval.ok()) return;
+  // Keep the exact reference small: 10^|exponent| with a bounded exponent.
+  const auto e = text.find_first_of("eE");
+  if (text.size() > 400 || (e != std::string_view::npos && text.size() - e > 5)) return;
+  const mpq_class x = ref::exact_decimal(text);
+  if (!ref::is_floor(interval.value().lo, x) || !ref::is_ceil(interval.value().hi, x)) {
+    fail("decimal_interval(" + std::string(text) + ") is not the tightest interval");
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const std::uint8_t mode = data[0];
+  if (mode & 4) {
+    check_decimal({reinterpret_cast<const char*>(data + 1), size - 1});
+  } else {
+    check_bounds(mode & 1, mode & 2, Bytes(data + 1, size - 1));
+  }
+  return 0;
+}
