@@ -8,6 +8,43 @@
 namespace accel::cli {
 namespace {
 
+// The length of the valid UTF-8 sequence at the start of text, or 0.
+std::size_t utf8_length(std::string_view text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const unsigned char lead = byte(0);
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;   // no overlong forms
+    if (lead == 0xED) high = 0x9F;  // no surrogates
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;  // nothing above U+10FFFF
+  }
+  if (length == 0 || text.size() < length || byte(1) < low || byte(1) > high) return 0;
+  for (std::size_t i = 2; i < length; ++i) {
+    if (byte(i) < 0x80 || byte(i) > 0xBF) return 0;
+  }
+  return length;
+}
+
+void append_utf8(std::string& out, std::uint32_t code) {
+  if (code < 0x80) {
+    out += static_cast<char>(code);
+  } else if (code < 0x800) {
+    out += static_cast<char>(0xC0 | (code >> 6));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else {
+    out += static_cast<char>(0xE0 | (code >> 12));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+}
+
 class Reader {
  public:
   explicit Reader(std::string_view text) : text_(text) {}
@@ -21,12 +58,14 @@ class Reader {
     while (true) {
       skip_space();
       auto key = string();
-      if (!key) return fail("expected a key in double quotes");
+      if (!key) return fail(in_string_.empty() ? "expected a key in double quotes" : in_string_);
       skip_space();
       if (!consume(':')) return fail("expected ':'");
       skip_space();
       auto value = scalar();
-      if (!value) return fail("expected a number, true, false or a string");
+      if (!value) {
+        return fail(in_string_.empty() ? "expected a number, true, false or a string" : in_string_);
+      }
       fields.push_back({std::move(*key), std::move(*value)});
       skip_space();
       if (consume('}')) return finish(std::move(fields));
@@ -118,12 +157,21 @@ class Reader {
     while (pos_ < text_.size()) {
       const char c = text_[pos_++];
       if (c == '"') return out;
-      if (static_cast<unsigned char>(c) < 0x20) return std::nullopt;
+      if (static_cast<unsigned char>(c) < 0x20)
+        return bad_string("a control character in a string");
+      if (static_cast<unsigned char>(c) >= 0x80) {
+        // JSON text is UTF-8, and answers quote keys back: pass on only valid UTF-8.
+        const std::size_t length = utf8_length(text_.substr(pos_ - 1));
+        if (length == 0) return bad_string("invalid UTF-8 in a string");
+        out.append(text_.substr(pos_ - 1, length));
+        pos_ += length - 1;
+        continue;
+      }
       if (c != '\\') {
         out += c;
         continue;
       }
-      if (pos_ >= text_.size()) return std::nullopt;
+      if (pos_ >= text_.size()) break;
       const char escaped = text_[pos_++];
       switch (escaped) {
         case '"':
@@ -147,24 +195,33 @@ class Reader {
           out += '\t';
           break;
         case 'u': {
-          // Keys and texts here are ASCII; other code points are kept as '?'.
           std::uint32_t code = 0;
           const auto hex = text_.substr(pos_, 4);
           const auto parsed = std::from_chars(hex.data(), hex.data() + hex.size(), code, 16);
-          if (hex.size() != 4 || parsed.ptr != hex.data() + 4) return std::nullopt;
+          if (hex.size() != 4 || parsed.ptr != hex.data() + 4)
+            return bad_string("a bad \\u escape");
+          // No parameter name needs a surrogate pair; a lone one is not text.
+          if (code >= 0xD800 && code <= 0xDFFF) return bad_string("a surrogate \\u escape");
           pos_ += 4;
-          out += code < 0x80 ? static_cast<char>(code) : '?';
+          append_utf8(out, code);
           break;
         }
         default:
-          return std::nullopt;
+          return bad_string("a bad escape in a string");
       }
     }
+    return bad_string("an unterminated string");
+  }
+
+  // Stops reading a string: what was wrong, for the message.
+  std::nullopt_t bad_string(const char* what) {
+    in_string_ = what;
     return std::nullopt;
   }
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  std::string in_string_;  // why the last string could not be read
 };
 
 }  // namespace

@@ -14,6 +14,12 @@ bash scripts/build.sh
 echo "== C++ tests (ctest)"
 ctest --test-dir build --output-on-failure
 
+echo "== Certified bounds: the same bits natively and in WebAssembly"
+bash scripts/certified-digest.sh
+
+echo "== Fuzzing under AddressSanitizer and UndefinedBehaviorSanitizer (bounded)"
+FUZZ_SECONDS="${FUZZ_SECONDS:-30}" bash scripts/fuzz.sh
+
 shopt -s nullglob
 node_tests=(tests/node/*.test.mjs)
 if [ ${#node_tests[@]} -gt 0 ]; then

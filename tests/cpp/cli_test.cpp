@@ -108,6 +108,8 @@ TEST(Cli, BatchGivesAnErrorLineForEachBadLineAndGoesOn) {
       {R"({"jHat":[1]})",
        "malformed JSON line: expected a number, true, false or a string at column 9"},
       {R"({"rj":1})", "unknown parameter rj"},
+      {"{\"r\xe9\":1}", "malformed JSON line: invalid UTF-8 in a string at column 5"},
+      {R"({"r\u00e9":1})", "unknown parameter r\xc3\xa9"},
       {R"({"jHat":1,"jHat":2})", "duplicate parameter jHat"},
       {R"({"jHat":"1"})", "jHat must be a number, got string"},
       {R"({"v":true})", "v must be a number, got boolean"},
@@ -199,6 +201,74 @@ TEST(Cli, InvalidInputExitsWithTwoAndNamesTheRule) {
     EXPECT_TRUE(run.out.empty()) << args;
   }
   EXPECT_EQ(run_cli("--help").status, 0);
+}
+
+std::vector<double> csv_numbers(const std::string& line) {
+  std::vector<double> numbers;
+  std::istringstream fields(line);
+  for (std::string field; std::getline(fields, field, ',');) numbers.push_back(std::stod(field));
+  return numbers;
+}
+
+TEST(Cli, TrajectoryGivesEverySamplesBoundAsCsv) {
+  const ModelFamily family = family_from_half_widths({2, 0.5, 0.5, 0.25, 0.1}).value();
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> sample(-5, 5);
+  std::string csv = "v,a_des\r\n";  // either line ending
+  std::vector<std::pair<double, double>> samples;
+  for (int i = 0; i < 2000; ++i) {
+    samples.emplace_back(sample(rng), sample(rng));
+    csv += shortest_text(samples.back().first) + "," + shortest_text(samples.back().second) + "\n";
+  }
+  // The file by name; run_cli writes the input to scratch("in").
+  const CliRun run = run_cli("--trajectory " + scratch("in") +
+                                 " --j-hat 2 --b-hat 0.5 --r-j 0.5 --r-b 0.25 "
+                                 "--d-max 0.1",
+                             csv);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto lines = lines_of(run.out);
+  ASSERT_EQ(lines.size(), samples.size() + 1);
+  EXPECT_EQ(lines[0], "v,a_des,torque,a_min,a_max,worst_error");
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto [v, a_des] = samples[i];
+    const auto expected =
+        acceleration_bounds(family, nominal_command(family, v, a_des).value()).value();
+    const std::vector<double> expected_line{v,
+                                            a_des,
+                                            expected.torque,
+                                            expected.acceleration.lo,
+                                            expected.acceleration.hi,
+                                            *expected.worst_error};
+    ASSERT_EQ(csv_numbers(lines[i + 1]), expected_line) << "line " << i + 2;
+  }
+}
+
+TEST(Cli, TrajectoryErrorsNameTheLineOrTheSample) {
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"", "stdin: line 1: expected the header v,a_des, got ''"},
+      {"a_des,v\n1,1\n", "stdin: line 1: expected the header v,a_des, got 'a_des,v'"},
+      {"v,a_des\n1,1\n\n1,1\n", "stdin: line 3: expected two numbers v,a_des, got ''"},
+      {"v,a_des\n1,1\n1,1,1\n", "stdin: line 3: expected two numbers v,a_des, got '1,1,1'"},
+      {"v,a_des\n1,1\n1,1\nnan,1\n", "stdin: v[2] must be finite, got nan"},
+  };
+  for (const auto& [csv, message] : files) {
+    const CliRun run = run_cli("--trajectory -", csv);
+    EXPECT_EQ(run.status, 2) << csv;
+    EXPECT_NE(run.err.find("accel-bounds: " + message + "\n"), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << csv;
+  }
+  const std::vector<std::pair<std::string, std::string>> usages = {
+      {"--trajectory", "--trajectory expects a file name (- for stdin)"},
+      {"--trajectory - --a-des 1",
+       "--trajectory takes only the box options: v and a_des come from the file"},
+      {"--trajectory - --r-j 1", "J_min = Jhat - rJ must be > 0, got 0"},
+      {"--trajectory " + scratch("missing"), "cannot read " + scratch("missing")},
+  };
+  for (const auto& [args, message] : usages) {
+    const CliRun run = run_cli(args, "v,a_des\n1,1\n");
+    EXPECT_EQ(run.status, 2) << args;
+    EXPECT_NE(run.err.find("accel-bounds: " + message + "\n"), std::string::npos) << run.err;
+  }
 }
 
 }  // namespace
