@@ -1,10 +1,14 @@
-// Builds the page into build/site/: one bundle (the page modules, the parts of
-// Chart.js they register, the JS API and its WebAssembly glue), the core's
-// .wasm beside it, and the static files of public/. Chart.js comes from
-// node_modules, so the page loads nothing from another origin.
+// Builds the lab's site into build/site/: the page's bundle (lab.js), the
+// mount API's bundle (accel-lab.js), each holding the page modules, the parts
+// of Chart.js they register, the JS API and its WebAssembly glue; the core's
+// .wasm beside them; the static files of public/ (the page, the embed's and
+// the demo's page, styles). Then the single file, build/dist/accel-lab.html.
+// Chart.js comes from node_modules, so no page loads anything from another
+// origin.
 import { build } from 'esbuild';
 import { cp, mkdir, rename, rm } from 'node:fs/promises';
 import { fileURLToPath } from 'node:url';
+import { BUNDLE_OPTIONS, buildSingleFile } from './single-file.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const site = `${root}build/site`;
@@ -14,19 +18,15 @@ const out = `${site}.next`;
 
 await rm(out, { recursive: true, force: true });
 await mkdir(out, { recursive: true });
-await build({
-  entryPoints: [`${root}web/lab/main.js`],
-  outfile: `${out}/lab.js`,
-  bundle: true,
-  format: 'esm',
-  platform: 'browser',
-  target: 'es2022',
-  minify: true,
-  sourcemap: true,
-  logLevel: 'warning',
-});
+for (const [entry, outfile] of [['main.js', 'lab.js'], ['mount-lab.js', 'accel-lab.js']]) {
+  await build({ ...BUNDLE_OPTIONS, entryPoints: [`${root}web/lab/${entry}`], outfile: `${out}/${outfile}`, sourcemap: true });
+}
 await cp(`${root}public`, out, { recursive: true });
 await cp(`${root}build/wasm/accel_core.wasm`, `${out}/accel_core.wasm`);
 await rm(site, { recursive: true, force: true });
 await rename(out, site);
 console.log(`build-site: wrote ${site}`);
+
+const single = `${root}build/dist/accel-lab.html`;
+await buildSingleFile(root, single);
+console.log(`build-site: wrote ${single}`);

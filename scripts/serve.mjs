@@ -25,6 +25,8 @@ const TYPES = {
 
 // The page runs under this policy so that a stray inline script or a CDN
 // dependency fails here first. 'wasm-unsafe-eval' lets it compile the core.
+// No frame-ancestors and no X-Frame-Options: any course page may frame the
+// lab (embed=1); the lab reads nothing from its host.
 const SECURITY_HEADERS = {
   'Content-Security-Policy':
     "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data:; object-src 'none'; base-uri 'none'; form-action 'none'",

@@ -24,12 +24,21 @@ for (const [size, viewport] of Object.entries(VIEWPORTS)) {
   test(`no axe violations at ${size} size`, async () => {
     const page = await openLab(lab, '', viewport);
     assert.deepEqual(await violations(page), []);
-    await page.fill('#rJ-box', '1');
+    await page.fill('#lab-rJ-box', '1');
     assert.deepEqual(await violations(page), []);
     assert.deepEqual(page.problems, []);
     await page.close();
   });
 }
+
+test('no axe violations in embed mode, with and without controls', async () => {
+  for (const query of ['?embed=1', '?embed=1&controls=none&presets=none']) {
+    const page = await openLab(lab, query, VIEWPORTS.phone);
+    assert.deepEqual(await violations(page), [], query);
+    assert.deepEqual(page.problems, []);
+    await page.close();
+  }
+});
 
 test('every control is reachable with Tab', async () => {
   const page = await openLab(lab);
@@ -39,9 +48,11 @@ test('every control is reachable with Tab', async () => {
   });
   const stops = await page.$$eval('input, button, summary', (elements) => elements.length);
   for (let i = 0; i < stops + 2; i++) await page.keyboard.press('Tab');
-  // Native radios are one Tab stop: the checked one.
+  // Native radios are one Tab stop: the checked one. The link field shows
+  // only when the clipboard is unavailable.
   const missed = await page.evaluate(() => [...document.querySelectorAll('input, button, summary')]
-    .filter((element) => !window.focused.has(element) && !(element.type === 'radio' && !element.checked))
+    .filter((element) => !window.focused.has(element) && !(element.type === 'radio' && !element.checked)
+      && !element.hidden)
     .map((element) => element.id || element.textContent));
   assert.deepEqual(missed, []);
   assert.deepEqual(page.problems, []);

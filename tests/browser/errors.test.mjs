@@ -12,11 +12,11 @@ const messageOf = (params) => fixtures.errors.find((e) => Object.entries(params)
 // What a student sees of one control and of the plot.
 async function look(page, key) {
   return {
-    message: await page.textContent(`#${key}-message`),
-    role: await page.getAttribute(`#${key}-message`, 'role'),
-    invalid: await page.getAttribute(`#${key}-box`, 'aria-invalid'),
+    message: await page.textContent(`#lab-${key}-message`),
+    role: await page.getAttribute(`#lab-${key}-message`, 'role'),
+    invalid: await page.getAttribute(`#lab-${key}-box`, 'aria-invalid'),
     band: (await datasets(page)).a_max.length,
-    emptyNote: await page.isVisible('#plot-empty'),
+    emptyNote: await page.isVisible('#lab-plot-empty'),
     acceleration: (await readouts(page)).acceleration.value,
   };
 }
@@ -30,13 +30,13 @@ for (const [key, bad] of [['rJ', 1], ['rB', 0.3], ['rJ', -0.1], ['dMax', -1]]) {
     const page = await openLab(lab);
     const message = messageOf({ [key]: bad });
     assert.ok(message, 'the fixture has this error');
-    await page.fill(`#${key}-box`, String(bad));
+    await page.fill(`#lab-${key}-box`, String(bad));
     assert.deepEqual(await look(page, key), {
       message, role: 'alert', invalid: 'true', band: 0, emptyNote: true, acceleration: '',
     });
     assert.equal((await readouts(page)).acceleration.text, '—');
 
-    await page.fill(`#${key}-box`, String(defaults[key]));
+    await page.fill(`#lab-${key}-box`, String(defaults[key]));
     const { band, ...recovered } = await look(page, key);
     assert.deepEqual(recovered, {
       message: '', role: 'alert', invalid: 'false', emptyNote: false, acceleration: exactBounds(defaults).acceleration,
@@ -49,12 +49,12 @@ for (const [key, bad] of [['rJ', 1], ['rB', 0.3], ['rJ', -0.1], ['dMax', -1]]) {
 
 test('moving the r_J slider past Jhat breaks the box, moving it back recovers', async () => {
   const page = await openLab(lab);
-  const slider = page.locator('#rJ-slider');
+  const slider = page.locator('#lab-rJ-slider');
   await slider.fill('1.2');
-  assert.match(await page.textContent('#rJ-message'), /^J_min = Jhat - rJ must be > 0, got /);
+  assert.match(await page.textContent('#lab-rJ-message'), /^J_min = Jhat - rJ must be > 0, got /);
   assert.equal((await datasets(page)).a_max.length, 0);
   await slider.fill('0.2');
-  assert.equal(await page.textContent('#rJ-message'), '');
+  assert.equal(await page.textContent('#lab-rJ-message'), '');
   assert.deepEqual((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);
   assert.deepEqual(page.problems, []);
   await page.close();
@@ -62,21 +62,21 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
 
 test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', async () => {
   const page = await openLab(lab);
-  await page.fill('#jHat-box', '0.2');
-  assert.equal(await page.textContent('#jHat-message'), 'J_min = Jhat - rJ must be > 0, got 0');
-  assert.equal(await page.textContent('#rJ-message'), '');
-  assert.equal(await page.getAttribute('#rJ-box', 'aria-invalid'), 'true');
+  await page.fill('#lab-jHat-box', '0.2');
+  assert.equal(await page.textContent('#lab-jHat-message'), 'J_min = Jhat - rJ must be > 0, got 0');
+  assert.equal(await page.textContent('#lab-rJ-message'), '');
+  assert.equal(await page.getAttribute('#lab-rJ-box', 'aria-invalid'), 'true');
   assert.deepEqual(page.problems, []);
   await page.close();
 });
 
 test('an empty number box asks for a number and removes the band', async () => {
   const page = await openLab(lab);
-  await page.fill('#v-box', '');
-  assert.equal(await page.textContent('#v-message'), 'Enter a number.');
+  await page.fill('#lab-v-box', '');
+  assert.equal(await page.textContent('#lab-v-message'), 'Enter a number.');
   assert.equal((await datasets(page)).a_max.length, 0);
-  await page.fill('#v-box', '-2');
-  assert.equal(await page.textContent('#v-message'), '');
+  await page.fill('#lab-v-box', '-2');
+  assert.equal(await page.textContent('#lab-v-message'), '');
   assert.equal((await readouts(page)).acceleration.value, exactBounds({ ...defaults, v: -2 }).acceleration);
   assert.deepEqual(page.problems, []);
   await page.close();
@@ -84,13 +84,13 @@ test('an empty number box asks for a number and removes the band', async () => {
 
 test('an empty sweep range keeps the readouts but draws no band', async () => {
   const page = await openLab(lab);
-  await page.fill('#aFrom-box', '1');
-  await page.fill('#aTo-box', '1');
+  await page.fill('#lab-aFrom-box', '1');
+  await page.fill('#lab-aTo-box', '1');
   const messages = await page.$$eval('.sweep .control-message', (elements) => elements.map((e) => e.textContent).join(''));
   assert.equal(messages, fixtures.sweepErrors.find((e) => e.sweep.from === 1).message);
   assert.equal((await datasets(page)).a_max.length, 0);
   assert.equal((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);
-  await page.fill('#aTo-box', '2');
+  await page.fill('#lab-aTo-box', '2');
   assert.ok((await datasets(page)).a_max.length > 100);
   assert.deepEqual(page.problems, []);
   await page.close();
@@ -98,8 +98,8 @@ test('an empty sweep range keeps the readouts but draws no band', async () => {
 
 test('a position outside [-1, 1] drops the selected model but keeps the band', async () => {
   const page = await openLab(lab);
-  await page.fill('#sJ-box', '2');
-  assert.equal(await page.textContent('#sJ-message'), fixtures.positionErrors[0].message);
+  await page.fill('#lab-sJ-box', '2');
+  assert.equal(await page.textContent('#lab-sJ-message'), fixtures.positionErrors[0].message);
   const sets = await datasets(page);
   assert.ok(sets.a_max.length > 200);
   assert.equal(sets['selected a'].length, 0);
@@ -112,8 +112,8 @@ test('a position outside [-1, 1] drops the selected model but keeps the band', a
 
 test('a link that breaks a rule opens on that case with the message', async () => {
   const page = await openLab(lab, '?rJ=1');
-  assert.equal(await page.textContent('#rJ-message'), messageOf({ rJ: 1 }));
-  assert.equal(await page.inputValue('#rJ-box'), '1');
+  assert.equal(await page.textContent('#lab-rJ-message'), messageOf({ rJ: 1 }));
+  assert.equal(await page.inputValue('#lab-rJ-box'), '1');
   assert.equal((await datasets(page)).a_max.length, 0);
   assert.deepEqual(page.problems, []);
   await page.close();

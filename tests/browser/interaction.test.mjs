@@ -1,9 +1,11 @@
 // Driving the lab as a student does: drag a slider, type a precise value, use
-// the keyboard, follow the seed's "Try these comparisons", share a link. Each
-// change must reach the readouts and the plotted datasets.
+// the keyboard, follow the seed's "Try these comparisons". Each change must
+// reach the readouts and the plotted datasets. (Links: permalink.test.mjs.)
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { UNITS, core, datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import {
+  UNITS, assertBandPainted, bandPixels, core, datasets, exactBounds, fixtures, openLab, readouts, startLab,
+} from './harness.mjs';
 
 const defaults = fixtures.defaults;
 
@@ -20,7 +22,7 @@ after(async () => { await lab?.close(); });
 test('dragging the a_des slider moves the number box, the readouts and the marker', async () => {
   const page = await openLab(lab);
   const before = await datasets(page);
-  const slider = page.locator('#aDes-slider');
+  const slider = page.locator('#lab-aDes-slider');
   const box = await slider.boundingBox();
   const xFor = (fraction) => box.x + 8 + fraction * (box.width - 16);
   // From the thumb at a_des = 1 (3/4 of [-2, 2]) to about a_des = -1.
@@ -29,7 +31,7 @@ test('dragging the a_des slider moves the number box, the readouts and the marke
   await page.mouse.move(xFor(0.25), box.y + box.height / 2, { steps: 12 });
   await page.mouse.up();
 
-  const aDes = Number(await page.inputValue('#aDes-box'));
+  const aDes = Number(await page.inputValue('#lab-aDes-box'));
   assert.ok(aDes < -0.5 && aDes > -1.5, `a_des after the drag: ${aDes}`);
   assert.equal(await slider.inputValue(), String(aDes));
   assert.deepEqual(await shownBounds(page), exactBounds({ ...defaults, aDes }));
@@ -45,8 +47,8 @@ test('dragging the a_des slider moves the number box, the readouts and the marke
 test('typing a precise value in a number box moves the slider, the readouts and the band', async () => {
   const page = await openLab(lab);
   const before = await datasets(page);
-  await page.fill('#rJ-box', '0.123456');
-  assert.equal(await page.inputValue('#rJ-slider'), '0.12');
+  await page.fill('#lab-rJ-box', '0.123456');
+  assert.equal(await page.inputValue('#lab-rJ-slider'), '0.12');
   assert.deepEqual(await shownBounds(page), exactBounds({ ...defaults, rJ: 0.123456 }));
   const after = await datasets(page);
   assert.notDeepEqual(after.a_max, before.a_max);
@@ -64,36 +66,21 @@ test('typing a precise value in a number box moves the slider, the readouts and 
 
 test('the keyboard steps a slider and the reset restores the default example', async () => {
   const page = await openLab(lab);
-  await page.focus('#v-slider');
+  await page.focus('#lab-v-slider');
   await page.keyboard.press('ArrowLeft');
-  assert.equal(await page.inputValue('#v-box'), '0.95');
-  assert.equal(await page.getAttribute('#v-slider', 'aria-valuetext'), '0.95 radians per second');
+  assert.equal(await page.inputValue('#lab-v-box'), '0.95');
+  assert.equal(await page.getAttribute('#lab-v-slider', 'aria-valuetext'), '0.95 radians per second');
   assert.deepEqual(await shownBounds(page), exactBounds({ ...defaults, v: 0.95 }));
   await page.getByRole('button', { name: 'Reset everything' }).click();
   assert.deepEqual(await shownBounds(page), exactBounds(defaults));
-  assert.equal(await page.inputValue('#v-box'), '1');
+  assert.equal(await page.inputValue('#lab-v-box'), '1');
   assert.deepEqual(page.problems, []);
   await page.close();
 });
 
 test('the band is drawn shaded: a pixel inside it is blue, one above it is not', async () => {
   const page = await openLab(lab);
-  const [inside, outside] = await page.evaluate(() => {
-    const { chart } = window.accelLab;
-    const sets = Object.fromEntries(chart.data.datasets.map((set) => [set.label, set.data]));
-    const i = sets.a_max.findIndex(({ x }) => x >= 1.5);
-    const x = chart.scales.x.getPixelForValue(sets.a_max[i].x);
-    const mid = (sets.a_max[i].y + sets.a_min[i].y) / 2;
-    const y = (value) => chart.scales.y.getPixelForValue(value);
-    const ratio = chart.currentDevicePixelRatio;
-    const pixel = (px, py) => Array.from(chart.ctx.getImageData(Math.round(px * ratio), Math.round(py * ratio), 1, 1).data);
-    // Between the nominal line and a_max, clear of every line.
-    const inBand = (mid + sets.a_max[i].y) / 2 + 0.15;
-    return [pixel(x, y(inBand)), pixel(x, y(sets.a_max[i].y + 0.4))];
-  });
-  const [r, g, b, alpha] = inside;
-  assert.ok(alpha > 0 && b > r + 25, `inside the band: rgba ${inside}`);
-  assert.ok(outside[3] === 0 || outside[2] - outside[0] < 10, `above the band: rgba ${outside}`);
+  assertBandPainted(assert, await bandPixels(page));
   assert.deepEqual(page.problems, []);
   await page.close();
 });
@@ -116,7 +103,7 @@ test('the seed\'s "Try these comparisons" work', async () => {
 
   // 3. Inertia uncertainty only, then a_des = 0: the interval collapses.
   await press('Inertia uncertainty only');
-  await page.fill('#aDes-box', '0');
+  await page.fill('#lab-aDes-box', '0');
   assert.equal((await readouts(page)).acceleration.text, `[0.000000, 0.000000] ${UNITS.acceleration}`);
 
   // 4. Exact nominal model: the band collapses onto the nominal and selected lines.
@@ -130,40 +117,17 @@ test('the seed\'s "Try these comparisons" work', async () => {
   await page.close();
 });
 
-test('the address is a permalink, and a preset can be named in it', async () => {
-  const page = await openLab(lab);
-  await page.getByRole('button', { name: 'Negative acceleration', exact: true }).click();
-  await page.getByRole('radio', { name: 'Lower-parameter example' }).check();
-  // The address is written once the input pauses.
-  const query = '?aDes=-1&sJ=-1&sB=-1&sD=1';
-  await page.waitForURL((url) => url.search === query, { timeout: 2000 });
-  const shown = await readouts(page);
-  const reopened = await openLab(lab, query);
-  assert.deepEqual(await readouts(reopened), shown);
-
-  const named = await openLab(lab, '?preset=inertia-uncertainty-only&aDes=0');
-  const preset = fixtures.presets.find((p) => p.name === 'Inertia uncertainty only');
-  assert.deepEqual(await shownBounds(named), exactBounds({ ...defaults, ...preset.set, aDes: 0 }));
-  const byName = await openLab(lab, `?preset=${encodeURIComponent('Exact nominal model')}`);
-  assert.equal((await readouts(byName))['worst-error'].text, `0.000000 ${UNITS.acceleration}`);
-
-  for (const p of [page, reopened, named, byName]) {
-    assert.deepEqual(p.problems, []);
-    await p.close();
-  }
-});
-
 test('the sweep range sets the x axis and the a_des slider', async () => {
   const page = await openLab(lab);
-  await page.fill('#aFrom-box', '-4');
-  await page.fill('#aTo-box', '3');
+  await page.fill('#lab-aFrom-box', '-4');
+  await page.fill('#lab-aTo-box', '3');
   const scales = await page.evaluate(() => {
     const { x } = window.accelLab.chart.scales;
     return [x.min, x.max];
   });
   assert.deepEqual(scales, [-4, 3]);
-  assert.equal(await page.getAttribute('#aDes-slider', 'min'), '-4');
-  assert.equal(await page.getAttribute('#aDes-slider', 'max'), '3');
+  assert.equal(await page.getAttribute('#lab-aDes-slider', 'min'), '-4');
+  assert.equal(await page.getAttribute('#lab-aDes-slider', 'max'), '3');
   const sets = await datasets(page);
   assert.deepEqual([sets.a_min[0][0], sets.a_min.at(-1)[0]], [-4, 3]);
   assert.deepEqual(page.problems, []);

@@ -2,19 +2,13 @@
 // phone's size, into build/screenshots/ (not committed) for a person to look
 // at: the band shaded, the lines distinguishable, the text legible.
 import assert from 'node:assert/strict';
-import { mkdir } from 'node:fs/promises';
-import { fileURLToPath } from 'node:url';
 import { after, before, test } from 'node:test';
-import { VIEWPORTS, fixtures, openLab, startLab } from './harness.mjs';
+import { SCREENSHOTS as outDir, VIEWPORTS, fixtures, openLab, startLab } from './harness.mjs';
 
-const outDir = fileURLToPath(new URL('../../build/screenshots/', import.meta.url));
 const slug = (name) => name.toLowerCase().replace(/[^a-z0-9]+/g, '-');
 
 let lab;
-before(async () => {
-  await mkdir(outDir, { recursive: true });
-  lab = await startLab();
-});
+before(async () => { lab = await startLab(); });
 after(async () => { await lab?.close(); });
 
 for (const [size, viewport] of Object.entries(VIEWPORTS)) {
@@ -27,7 +21,7 @@ for (const [size, viewport] of Object.entries(VIEWPORTS)) {
       await page.evaluate(() => window.scrollTo(0, 0));
       await page.screenshot({ path: `${outDir}${size}-${slug(preset.name)}.png` });
     }
-    await page.fill('#rJ-box', '1');
+    await page.fill('#lab-rJ-box', '1');
     await page.screenshot({ path: `${outDir}${size}-invalid-box.png`, fullPage: size === 'desktop' });
     // Nothing may stick out sideways: a phone must not scroll horizontally.
     const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);

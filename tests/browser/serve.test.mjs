@@ -36,6 +36,16 @@ test('serves the page, the bundle and the core with their types', async () => {
   }
 });
 
+test('lets other pages frame the lab, for embed mode', async () => {
+  const { headers } = await get('/?embed=1');
+  assert.equal(headers['x-frame-options'], undefined);
+  assert.doesNotMatch(headers['content-security-policy'], /frame-ancestors/);
+});
+
+test('serves the mount API\'s bundle and the demo', async () => {
+  for (const path of ['/accel-lab.js', '/demo.html', '/demo.js']) assert.equal((await get(path)).status, 200, path);
+});
+
 test('answers 404 for a missing file', async () => {
   assert.equal((await get('/nothing-here.js')).status, 404);
 });

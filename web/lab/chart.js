@@ -1,13 +1,19 @@
 // The plot: the band between a_min and a_max over the sweep, the nominal
-// prediction, the selected model, and a marker at the current request.
+// prediction, the selected model, and a marker at the current request. The
+// live chart and the PNG export (figure-png.js) are built and filled by the
+// same functions here, so the file shows what the screen shows.
 // Chart.js is imported piece by piece; Filler draws the band, without it the
-// band silently disappears. The legend is HTML beside the canvas (it wraps
-// on a phone and can write subscripts), so Chart.js's Legend is left out.
-import { Chart, Filler, LineController, LineElement, LinearScale, PointElement, Tooltip } from 'chart.js';
+// band silently disappears. On the page the legend is HTML beside the canvas
+// (it wraps on a phone and can write subscripts); Legend, Title and SubTitle
+// are for the exported figure, which has no HTML around it.
+import {
+  Chart, Filler, Legend, LineController, LineElement, LinearScale, PointElement, SubTitle, Title, Tooltip,
+} from 'chart.js';
+import { caseSentence } from './case-text.js';
 import { intervalText, quantityText, sixDecimals } from './format.js';
 import { UNIT_TEXT } from './quantities.js';
 
-Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip);
+Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title, SubTitle);
 
 // Chart.js draws dataset 0 last, i.e. on top: the marker, then the dashed
 // nominal line over the orange one (they coincide when the box collapses).
@@ -58,7 +64,8 @@ function niceLimits(arrays) {
   return { min: Math.floor((lo - pad) / step) * step, max: Math.ceil((hi + pad) / step) * step };
 }
 
-function colours(element) {
+// The chart's colours are the lab's CSS custom properties.
+export function paletteOf(element) {
   const style = getComputedStyle(element);
   const read = (name) => style.getPropertyValue(name).trim();
   return {
@@ -90,7 +97,7 @@ function axis(title, c) {
   };
 }
 
-function options(c) {
+function options(c, { plugins, ...extra }) {
   return {
     animation: false,
     parsing: false,
@@ -101,6 +108,7 @@ function options(c) {
       x: axis(`requested acceleration a_des (${UNIT_TEXT.acceleration})`, c),
       y: axis(`acceleration a (${UNIT_TEXT.acceleration})`, c),
     },
+    ...extra,
     plugins: {
       tooltip: {
         callbacks: {
@@ -108,51 +116,86 @@ function options(c) {
           label: (item) => `${item.dataset.label} = ${sixDecimals(item.parsed.y)}`,
         },
       },
+      legend: { display: false },
       requestLine: { x: null, color: c.marker },
+      ...plugins,
     },
   };
 }
 
-// The plot in words, shown under it: the caption a phone user reads while
-// dragging, and the canvas's description for a screen reader.
-function caption({ bounds, actual, sweep }, state) {
-  if (!sweep) return 'No band while an input breaks a rule.';
+// The plot in words: the case, then the band and the selected model at the
+// current request. Shown under the plot (what a phone user reads while
+// dragging, and a printout's record of the inputs), read as the canvas's
+// description, and the subtitle of an exported figure.
+export function captionLines({ bounds, actual, sweep }, state) {
+  if (!sweep) return ['No band while an input breaks a rule.'];
   const unit = UNIT_TEXT.acceleration;
-  const parts = [
-    `v = ${state.v} ${UNIT_TEXT.velocity} throughout.`,
-    `At a_des = ${quantityText(state.aDes, unit)} the band is ${intervalText(bounds.acceleration, unit)}`,
-  ];
-  if (actual) parts.push(`and the selected model gives ${quantityText(actual.acceleration, unit)}`);
-  return `${parts.join(' ')}.`;
+  let atRequest = `At a_des = ${quantityText(state.aDes, unit)} the band is ${intervalText(bounds.acceleration, unit)}`;
+  if (actual) atRequest += ` and the selected model gives ${quantityText(actual.acceleration, unit)}`;
+  return [`${caseSentence(state)}.`, `${atRequest}.`];
 }
 
-export function createChart(canvas, { emptyNote, captionText }) {
-  const c = colours(canvas);
-  Chart.defaults.font.family = c.font;
-  const chart = new Chart(canvas, { type: 'line', data: { datasets: datasets(c) }, options: options(c), plugins: [requestLine] });
-  const sets = chart.data.datasets;
+// A chart of the lab's datasets; extra adds to its options and plugins to its
+// plugins (the exported figure's size, legend, title and background).
+export function buildChart(canvas, palette, extra = {}, plugins = []) {
+  Chart.defaults.font.family = palette.font;
+  return new Chart(canvas, {
+    type: 'line', data: { datasets: datasets(palette) }, options: options(palette, extra), plugins: [requestLine, ...plugins],
+  });
+}
 
+// Puts one evaluated state on chart; an empty chart when there is no band.
+export function plot(chart, result, state) {
+  const { bounds, sweep } = result;
+  const sets = chart.data.datasets;
+  for (const set of sets) set.data = [];
+  chart.options.plugins.requestLine.x = null;
+  if (sweep) {
+    sets[BAND_MIN].data = toPoints(sweep.aDes, sweep.lo);
+    sets[BAND_MAX].data = toPoints(sweep.aDes, sweep.hi);
+    sets[NOMINAL].data = toPoints(sweep.aDes, sweep.nominal);
+    if (sweep.selected) sets[SELECTED].data = toPoints(sweep.aDes, sweep.selected);
+    const [lo, hi] = bounds.acceleration;
+    sets[MARKER].data = [{ x: state.aDes, y: lo }, { x: state.aDes, y: hi }];
+    chart.options.plugins.requestLine.x = state.aDes;
+    Object.assign(chart.options.scales.x, { min: sweep.aDes[0], max: sweep.aDes.at(-1) });
+    Object.assign(chart.options.scales.y, niceLimits([sweep.lo, sweep.hi, sweep.nominal, sweep.selected ?? []]));
+  }
+  chart.update('none');
+}
+
+// Paper has several times a screen's pixel density: a canvas drawn at the
+// screen's would print blurred, so the chart is redrawn finer for printing.
+const PRINT_PIXEL_RATIO = 3;
+
+export function createChart(canvas, { emptyNote, captionText }) {
+  const chart = buildChart(canvas, paletteOf(canvas));
+  const forPrint = (ratio) => () => {
+    chart.options.devicePixelRatio = ratio;
+    chart.resize();
+  };
+  const sharpen = forPrint(PRINT_PIXEL_RATIO);
+  const restore = forPrint(undefined);
+  addEventListener('beforeprint', sharpen);
+  addEventListener('afterprint', restore);
   return {
     chart,
     render(result, state) {
-      const { bounds, sweep } = result;
-      for (const set of sets) set.data = [];
-      chart.options.plugins.requestLine.x = null;
-      if (sweep) {
-        sets[BAND_MIN].data = toPoints(sweep.aDes, sweep.lo);
-        sets[BAND_MAX].data = toPoints(sweep.aDes, sweep.hi);
-        sets[NOMINAL].data = toPoints(sweep.aDes, sweep.nominal);
-        if (sweep.selected) sets[SELECTED].data = toPoints(sweep.aDes, sweep.selected);
-        const [lo, hi] = bounds.acceleration;
-        sets[MARKER].data = [{ x: state.aDes, y: lo }, { x: state.aDes, y: hi }];
-        chart.options.plugins.requestLine.x = state.aDes;
-        Object.assign(chart.options.scales.x, { min: sweep.aDes[0], max: sweep.aDes.at(-1) });
-        Object.assign(chart.options.scales.y,
-          niceLimits([sweep.lo, sweep.hi, sweep.nominal, sweep.selected ?? []]));
-      }
-      emptyNote.hidden = Boolean(sweep);
-      captionText.textContent = caption(result, state);
-      chart.update('none');
+      plot(chart, result, state);
+      emptyNote.hidden = Boolean(result.sweep);
+      // One span a line, so a phone's sticky plot can drop the case, which
+      // the controls under it show anyway.
+      captionText.replaceChildren(...captionLines(result, state).map((line, i) => {
+        const span = document.createElement('span');
+        span.className = i === 0 && result.sweep ? 'caption-case' : 'caption-request';
+        span.textContent = `${line} `;
+        return span;
+      }));
+    },
+    destroy() {
+      removeEventListener('beforeprint', sharpen);
+      removeEventListener('afterprint', restore);
+      chart.destroy();
     },
   };
 }

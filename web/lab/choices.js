@@ -1,11 +1,14 @@
 // The named choices: preset buttons, the selected-model position radios and
-// the reset button. Which one is active is read back from the state, so a
-// slider that leaves a preset also releases its button.
+// the reset button, each only if the view shows it. Which one is active is
+// read back from the state, so a slider that leaves a preset also releases
+// its button, and a preset set by a link lights its button up.
 import { INITIAL_STATE } from './quantities.js';
 import { POSITIONS, PRESETS, matchingPosition, matchingPreset, presetParameters, presetSlug } from './presets.js';
 
-export function createChoices({ presetList, positionList, resetButton }, state) {
-  const presetButtons = PRESETS.map((preset) => {
+// presets: the slugs of the buttons to show. radioName groups the radios of
+// this lab only: radios with one name form one group across the document.
+export function createChoices({ presetList, positionList, resetButton }, state, { presets, radioName }) {
+  const presetButtons = PRESETS.filter((preset) => presets.includes(presetSlug(preset))).map((preset) => {
     const button = document.createElement('button');
     button.type = 'button';
     button.className = 'preset';
@@ -16,12 +19,12 @@ export function createChoices({ presetList, positionList, resetButton }, state) 
     return { preset, button };
   });
 
-  const positionRadios = POSITIONS.map((position, index) => {
+  const positionRadios = positionList ? POSITIONS.map((position, index) => {
     const label = document.createElement('label');
     label.className = 'position';
     const radio = document.createElement('input');
     radio.type = 'radio';
-    radio.name = 'position';
+    radio.name = radioName;
     radio.value = String(index);
     radio.addEventListener('change', () => state.set(position.at));
     const name = document.createElement('span');
@@ -29,9 +32,9 @@ export function createChoices({ presetList, positionList, resetButton }, state) 
     label.append(radio, name);
     positionList.append(label);
     return { position, radio };
-  });
+  }) : [];
 
-  resetButton.addEventListener('click', () => state.set(INITIAL_STATE));
+  resetButton?.addEventListener('click', () => state.set(INITIAL_STATE));
 
   return {
     sync(current) {

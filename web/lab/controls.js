@@ -2,6 +2,7 @@
 // sync (drag for a feel, type for a precise value), the unit, and a slot for
 // the core's message when the value breaks a rule.
 import { QUANTITIES } from './quantities.js';
+import { createControlMarkup } from './template.js';
 
 function fillSymbol(element, symbol) {
   if (!symbol) {
@@ -12,14 +13,14 @@ function fillSymbol(element, symbol) {
   element.querySelector('sub').textContent = symbol[1];
 }
 
-function buildControl(template, key, onInput) {
+function buildControl(key, idFor, onInput) {
   const spec = QUANTITIES[key];
-  const root = template.content.firstElementChild.cloneNode(true);
+  const root = createControlMarkup();
   const label = root.querySelector('label');
   const slider = root.querySelector('input[type="range"]');
   const box = root.querySelector('input[type="number"]');
   const message = root.querySelector('.control-message');
-  const ids = { label: `${key}-label`, slider: `${key}-slider`, box: `${key}-box`, message: `${key}-message` };
+  const ids = Object.fromEntries(['label', 'slider', 'box', 'message'].map((part) => [part, idFor(`${key}-${part}`)]));
 
   root.dataset.key = key;
   fillSymbol(label, spec.symbol);
@@ -66,13 +67,14 @@ function syncControl(control, state) {
   slider.setAttribute('aria-valuetext', Number.isFinite(value) ? `${value} ${spec.unit.spoken}`.trim() : 'not a number');
 }
 
-export function createControls(template, onInput) {
+// idFor makes the lab's ids, so two labs' controls never share one.
+export function createControls(idFor, onInput) {
   const controls = new Map();
   return {
     // Builds the controls for keys into container, in that order.
     mount(container, keys) {
       for (const key of keys) {
-        const control = buildControl(template, key, onInput);
+        const control = buildControl(key, idFor, onInput);
         controls.set(key, control);
         container.append(control.root);
       }

@@ -1,7 +1,7 @@
 // Asks the core everything the page shows for one state, and turns each
 // rejected input into a message addressed to the controls it names.
 import { AccelInputError } from '../api/index.mjs';
-import { PARAMETER_KEYS, POSITION_KEYS, STATE_KEYS, SWEEP_POINTS, pick } from './quantities.js';
+import { NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
 
 // The core's messages use the lesson's symbols ("J_min = Jhat - rJ must be
 // > 0, got 0"); these are the symbols that name a control.
@@ -31,7 +31,7 @@ function attempt(errors, call) {
 // Each stage needs the previous one: no selected model without a valid box,
 // and the band is drawn without the model if only the position is invalid.
 export function evaluate(core, state) {
-  const errors = STATE_KEYS.filter((key) => !Number.isFinite(state[key])).map((key) => ({
+  const errors = NUMBER_KEYS.filter((key) => !Number.isFinite(state[key])).map((key) => ({
     message: 'Enter a number.',
     keys: [key],
   }));

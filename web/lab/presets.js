@@ -1,6 +1,6 @@
 // The named setups: the lesson's presets (parameter changes from the default
 // example) and the named positions of the selected actual model in the box.
-import { INITIAL_STATE, PARAMETER_KEYS, POSITION_KEYS, pick } from './quantities.js';
+import { INITIAL_STATE, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, pick } from './quantities.js';
 
 export const PRESETS = [
   { name: 'Default example', set: {} },
@@ -41,4 +41,17 @@ export const presetSlug = (preset) => slug(preset.name);
 
 export function findPreset(text) {
   return PRESETS.find((preset) => presetSlug(preset) === slug(text));
+}
+
+// The shortest description of a state: the preset its parameters match (none
+// for the default example, which is where every state starts) and the values
+// that differ from what that preset gives. Links and file names are written
+// from it, so a link says "negative-acceleration" rather than "aDes=-1".
+export function describeCase(state) {
+  const matching = matchingPreset(state);
+  const preset = matching === PRESETS[0] ? undefined : matching;
+  const start = preset ? { ...INITIAL_STATE, ...presetParameters(preset) } : INITIAL_STATE;
+  const changes = NUMBER_KEYS.filter((key) => Number.isFinite(state[key]) && state[key] !== start[key])
+    .map((key) => [key, state[key]]);
+  return { preset, changes };
 }

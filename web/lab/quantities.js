@@ -1,6 +1,7 @@
-// The lab's adjustable quantities: one definition per control, read by the
-// controls, the URL reader and the reset, so a range or a default lives in
-// one place. Keys are the JS API's parameter names (and the URL's).
+// The lab's state: one definition per quantity, read by the controls, the
+// options (URL and mountLab), the reset and the exports, so a range, a unit or
+// a default lives in one place. Keys are the JS API's parameter names (and
+// the URL's).
 
 // The core's parameters, passed to it as they are.
 export const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
@@ -8,18 +9,24 @@ export const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
 export const POSITION_KEYS = ['sJ', 'sB', 'sD'];
 // The requested-acceleration range of the plot.
 export const SWEEP_KEYS = ['aFrom', 'aTo'];
-export const STATE_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS];
+export const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS];
+// Switches, booleans in the state (0/1 in the URL). certified waits for the
+// core's certified bounds in the JS API: kept and linked already, so links
+// made now keep their meaning, but not yet computed (the lab says so).
+export const FLAG_KEYS = ['certified'];
 
 // Enough points for smooth lines; the core adds the kinks exactly.
 export const SWEEP_POINTS = 201;
 
+// ascii is for files other programs read (CSV), where a spreadsheet may not
+// decode UTF-8.
 const UNITS = {
-  inertia: { text: 'kg·m²', spoken: 'kilogram square metres' },
-  damping: { text: 'N·m·s/rad', spoken: 'newton metre seconds per radian' },
-  torque: { text: 'N·m', spoken: 'newton metres' },
-  velocity: { text: 'rad/s', spoken: 'radians per second' },
-  acceleration: { text: 'rad/s²', spoken: 'radians per second squared' },
-  none: { text: '', spoken: '' },
+  inertia: { text: 'kg·m²', spoken: 'kilogram square metres', ascii: 'kg*m^2' },
+  damping: { text: 'N·m·s/rad', spoken: 'newton metre seconds per radian', ascii: 'N*m*s/rad' },
+  torque: { text: 'N·m', spoken: 'newton metres', ascii: 'N*m' },
+  velocity: { text: 'rad/s', spoken: 'radians per second', ascii: 'rad/s' },
+  acceleration: { text: 'rad/s²', spoken: 'radians per second squared', ascii: 'rad/s^2' },
+  none: { text: '', spoken: '', ascii: '' },
 };
 
 // symbol: [base, subscript], the lesson's notation (e.g. r_J), or null.
@@ -41,10 +48,12 @@ export const QUANTITIES = {
 };
 
 export const UNIT_TEXT = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.text]));
+export const UNIT_ASCII = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.ascii]));
 
-export const INITIAL_STATE = Object.freeze(
-  Object.fromEntries(STATE_KEYS.map((key) => [key, QUANTITIES[key].initial])),
-);
+export const INITIAL_STATE = Object.freeze({
+  ...Object.fromEntries(NUMBER_KEYS.map((key) => [key, QUANTITIES[key].initial])),
+  certified: false,
+});
 
 export function pick(state, keys) {
   return Object.fromEntries(keys.map((key) => [key, state[key]]));

@@ -1,9 +1,9 @@
-// The lab's one state: a flat object of numbers keyed like the URL. Every
-// input goes through set(), and every view redraws from the whole state, so
-// no view can hold a stale copy.
+// The lab's one state: a flat object keyed like the URL. Every input goes
+// through set(), and every view redraws from the whole state, so no view can
+// hold a stale copy.
 export function createState(initial) {
   let state = Object.freeze({ ...initial });
-  const listeners = [];
+  const listeners = new Set();
   return {
     get: () => state,
     set(patch) {
@@ -12,6 +12,10 @@ export function createState(initial) {
       state = Object.freeze({ ...state, ...patch });
       for (const listener of listeners) listener(state);
     },
-    subscribe: (listener) => listeners.push(listener),
+    // Returns the function that unsubscribes.
+    subscribe(listener) {
+      listeners.add(listener);
+      return () => listeners.delete(listener);
+    },
   };
 }

@@ -1,55 +1,99 @@
-// The state as a link: query parameters set the initial state (a preset
-// first, then single values on top), and every change is written back so the
-// address bar always holds a permalink.
-import { INITIAL_STATE, STATE_KEYS } from './quantities.js';
-import { findPreset, presetParameters } from './presets.js';
+// The lab's options as a link. readQuery turns a query string into mountLab
+// options and never fails: what it cannot use is left out with a note, so a
+// bad link still opens a working lab. queryFor writes them back, naming only
+// what differs from the default example.
+import { DEFAULT_VIEW, LINK_KEYS, LISTS } from './options.js';
+import { describeCase, findPreset, presetSlug } from './presets.js';
+import { FLAG_KEYS, NUMBER_KEYS } from './quantities.js';
 
-// Reads the state a query string describes. Anything it cannot use is
-// ignored with a note, so a bad link still opens a working lab.
-export function readQuery(search) {
-  const query = new URLSearchParams(search);
-  const state = { ...INITIAL_STATE };
-  const notes = [];
+const SWITCHES = [...FLAG_KEYS, 'embed'];
+const BOOLEANS = new Map([['1', true], ['true', true], ['0', false], ['false', false]]);
 
-  if (query.has('preset')) {
-    const preset = findPreset(query.get('preset'));
-    if (preset) Object.assign(state, presetParameters(preset));
-    else notes.push(`unknown preset "${query.get('preset')}"`);
-  }
-  for (const [key, text] of query) {
-    if (key === 'preset') continue;
-    if (!STATE_KEYS.includes(key)) {
-      notes.push(`unknown parameter "${key}"`);
-      continue;
-    }
-    // Number('') is 0 and Number(' 1 ') is 1: insist on a written number.
-    const value = /^\s*$/.test(text) ? NaN : Number(text);
-    if (Number.isFinite(value)) state[key] = value;
-    else notes.push(`${key}="${text}" is not a number`);
-  }
-  return { state, notes };
+// Link text is shown back in the notes; a pasted essay should not be.
+const quoted = (text) => `"${text.length > 40 ? `${text.slice(0, 40)}…` : text}"`;
+
+// Number('') is 0 and Number(' 1 ') is 1: insist on a written number.
+function readNumber(text) {
+  const value = /^\s*$/.test(text) ? NaN : Number(text);
+  return Number.isFinite(value) ? value : undefined;
 }
 
-// Only the values that differ from the default example, so the default lab
-// has a clean address and a link names just what it changes.
-export function queryFor(state) {
-  const query = new URLSearchParams();
-  for (const key of STATE_KEYS) {
-    if (Number.isFinite(state[key]) && state[key] !== INITIAL_STATE[key]) query.set(key, String(state[key]));
+// A comma list: unknown names are dropped with a note; if none is left of a
+// non-empty list, the whole parameter is ignored rather than hiding everything.
+function readList(name, text, notes) {
+  const items = text.split(',').map((item) => item.trim()).filter(Boolean);
+  if (items.length === 1 && (items[0] === 'all' || items[0] === 'none')) return items[0];
+  const known = [];
+  for (const item of items) {
+    const preset = name === 'presets' && findPreset(item);
+    const canonical = preset ? presetSlug(preset) : item;
+    if (LISTS[name].includes(canonical)) known.push(canonical);
+    else notes.push(`unknown ${name} name ${quoted(item)}`);
   }
-  const text = query.toString();
+  return known.length || items.length === 0 ? known : undefined;
+}
+
+function readValue(key, text, notes) {
+  if (NUMBER_KEYS.includes(key)) {
+    const value = readNumber(text);
+    if (value === undefined) notes.push(`${key}=${quoted(text)} is not a number`);
+    return value;
+  }
+  if (SWITCHES.includes(key)) {
+    if (!BOOLEANS.has(text)) notes.push(`${key}=${quoted(text)} is not 0 or 1`);
+    return BOOLEANS.get(text);
+  }
+  if (key === 'preset') {
+    const preset = findPreset(text);
+    if (!preset) notes.push(`unknown preset ${quoted(text)}`);
+    return preset && presetSlug(preset);
+  }
+  return readList(key, text, notes);
+}
+
+export function readQuery(search) {
+  const options = {};
+  const notes = [];
+  for (const [key, text] of new URLSearchParams(search)) {
+    if (!LINK_KEYS.includes(key)) {
+      notes.push(`unknown parameter ${quoted(key)}`);
+      continue;
+    }
+    const value = readValue(key, text, notes);
+    if (value !== undefined) options[key] = value;
+  }
+  return { options, notes };
+}
+
+const sameList = (a, b) => a.length === b.length && a.every((item, i) => item === b[i]);
+
+// Each value encoded on its own, so a list keeps its commas readable
+// ("controls=aDes,rJ"); URLSearchParams would write %2C.
+export function queryFor(state, view) {
+  const { preset, changes } = describeCase(state);
+  const pairs = [];
+  if (preset) pairs.push(['preset', [presetSlug(preset)]]);
+  for (const [key, value] of changes) pairs.push([key, [String(value)]]);
+  for (const key of FLAG_KEYS) if (state[key]) pairs.push([key, ['1']]);
+  if (view.embed) pairs.push(['embed', ['1']]);
+  for (const name of Object.keys(LISTS)) {
+    if (!sameList(view[name], DEFAULT_VIEW[name])) pairs.push([name, view[name].length ? view[name] : ['none']]);
+  }
+  const text = pairs.map(([key, values]) => `${key}=${values.map(encodeURIComponent).join(',')}`).join('&');
   return text ? `?${text}` : '';
 }
 
-// Slider drags fire many inputs a second; browsers throttle history updates,
-// so the address is written once the input pauses.
+// Slider drags fire many inputs a second and browsers throttle history
+// updates, so the address is written once the input pauses; replaceState, so
+// the back button leaves the lab instead of stepping through every drag.
 export function createUrlWriter(delay = 200) {
   let timer = null;
-  return (state) => {
+  return (link) => {
     clearTimeout(timer);
     timer = setTimeout(() => {
-      const url = `${location.pathname}${queryFor(state)}${location.hash}`;
-      history.replaceState(null, '', url);
+      const url = new URL(link);
+      url.hash = location.hash;
+      history.replaceState(history.state, '', url);
     }, delay);
   };
 }

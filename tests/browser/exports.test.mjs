@@ -1,0 +1,112 @@
+// Exports: the CSV's rows are exactly the JS API's sweep for the case on
+// screen, under a header naming the parameters and units; the PNG is the
+// figure on white at a fixed size; both are named after the case and off
+// while there is no band; the print stylesheet keeps the chart and the
+// readouts and drops everything to click.
+import assert from 'node:assert/strict';
+import { copyFile, readFile } from 'node:fs/promises';
+import { after, before, test } from 'node:test';
+import { SCREENSHOTS, core, fixtures, openLab, startLab } from './harness.mjs';
+
+let lab;
+before(async () => { lab = await startLab(); });
+after(async () => { await lab?.close(); });
+
+async function download(page, button) {
+  const [file] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: button }).click()]);
+  return { name: file.suggestedFilename(), path: await file.path() };
+}
+
+test('the CSV holds the sweep on screen, double for double, with the case in its header', async () => {
+  const query = '?preset=negative-acceleration&sJ=-0.3&aFrom=-3&aTo=1.5';
+  const page = await openLab(lab, query);
+  const { name, path } = await download(page, 'Download CSV');
+  assert.equal(name, 'accel-band_negative-acceleration_sJ=-0.3_aFrom=-3_aTo=1.5.csv');
+
+  const lines = (await readFile(path, 'utf8')).split('\r\n');
+  assert.equal(lines.pop(), '');
+  const comments = lines.filter((line) => line.startsWith('# '));
+  const [columns, ...rows] = lines.slice(comments.length);
+  for (const line of ['# jHat = 1 kg*m^2 (nominal inertia)', '# bHat = 0.2 N*m*s/rad (nominal damping)',
+    '# rJ = 0.2 kg*m^2 (inertia half-width)', '# rB = 0.1 N*m*s/rad (damping half-width)',
+    '# dMax = 0.2 N*m (disturbance bound)', '# v = 1 rad/s (joint velocity)', `# link: ${lab.url}${query}`]) {
+    assert.ok(comments.includes(line), `header has ${line}`);
+  }
+  assert.equal(columns, 'a_des [rad/s^2],a_min [rad/s^2],a_max [rad/s^2],nominal [rad/s^2],selected [rad/s^2]');
+
+  const params = { ...fixtures.defaults, aDes: -1 };
+  const model = core.selectedModel(params, { sJ: -0.3, sB: 0.5, sD: -0.5 });
+  assert.ok(comments.includes(`# selected model: J = ${model.j} kg*m^2, B = ${model.b} N*m*s/rad, d = ${model.d} N*m `
+    + '(position sJ = -0.3, sB = 0.5, sD = -0.5)'));
+  const sweep = core.sweep(params, { from: -3, to: 1.5, points: 201, model });
+  assert.deepEqual(rows.map((row) => row.split(',').map(Number)),
+    Array.from(sweep.aDes, (x, i) => [x, sweep.lo[i], sweep.hi[i], sweep.nominal[i], sweep.selected[i]]));
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('the PNG is the figure on white, 1920x1200, with the band in it', async () => {
+  const page = await openLab(lab);
+  const { name, path } = await download(page, 'Download PNG');
+  assert.equal(name, 'accel-band_default-example.png');
+  await copyFile(path, `${SCREENSHOTS}export-figure.png`);
+  const png = await readFile(path);
+  assert.deepEqual([...png.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10]);
+  assert.deepEqual([png.readUInt32BE(16), png.readUInt32BE(20)], [1920, 1200]);
+
+  const pixels = await page.evaluate(async (base64) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const image = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const canvas = new OffscreenCanvas(image.width, image.height);
+    const context = canvas.getContext('2d');
+    context.drawImage(image, 0, 0);
+    const { data } = context.getImageData(0, 0, image.width, image.height);
+    let transparent = 0;
+    let bandFill = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3] < 255) transparent += 1;
+      // The band's light blue: blue well above red, not dark.
+      if (data[i + 2] > 200 && data[i + 2] - data[i] > 20 && data[i] > 150) bandFill += 1;
+    }
+    return { corner: Array.from(data.subarray(0, 4)), transparent, bandFill };
+  }, png.toString('base64'));
+  assert.deepEqual(pixels.corner, [255, 255, 255, 255]);
+  assert.equal(pixels.transparent, 0);
+  assert.ok(pixels.bandFill > 50_000, `band pixels: ${pixels.bandFill}`);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('no band, no download', async () => {
+  const page = await openLab(lab, '?rJ=1');
+  for (const name of ['Download PNG', 'Download CSV']) {
+    assert.equal(await page.getByRole('button', { name }).isDisabled(), true, name);
+  }
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('printing keeps the chart and the readouts, on the paper\'s width', async () => {
+  // About A4's printable width at 96 dpi.
+  const page = await openLab(lab, '', { width: 720, height: 1000 });
+  await page.emulateMedia({ media: 'print' });
+  const shown = await page.evaluate(() => Object.fromEntries(
+    ['.presets', '.controls', '.actions', '.lesson', '.plot-data', '.lede', '.figure', '.readouts', 'canvas', '.plot-caption']
+      .map((selector) => [selector, getComputedStyle(document.querySelector(selector)).display !== 'none']),
+  ));
+  assert.deepEqual(shown, {
+    '.presets': false, '.controls': false, '.actions': false, '.lesson': false, '.plot-data': false, '.lede': false,
+    '.figure': true, '.readouts': true, canvas: true, '.plot-caption': true,
+  });
+  const canvas = await page.$eval('canvas', (element) => element.getBoundingClientRect().right);
+  assert.ok(canvas <= 720, `canvas ends at ${canvas}`);
+  // Drawn at three times the pixel density while printing, then back.
+  const density = () => page.$eval('canvas', (element) => element.width / element.getBoundingClientRect().width);
+  await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
+  assert.ok(Math.abs(await density() - 3) < 0.01, `print density ${await density()}`);
+  await page.evaluate(() => dispatchEvent(new Event('afterprint')));
+  assert.ok(Math.abs(await density() - 1) < 0.01, `screen density ${await density()}`);
+  await page.screenshot({ path: `${SCREENSHOTS}print.png`, fullPage: true });
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});

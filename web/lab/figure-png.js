@@ -1,0 +1,70 @@
+// The figure as a PNG for slides and handouts: the lab's chart drawn again off
+// screen at a fixed size, with a legend and the case as its title (on the page
+// both are HTML, which a canvas export would lose), on white: a transparent
+// PNG loses its dark text on a dark slide or in a dark-mode viewer.
+import { Legend } from 'chart.js';
+import { buildChart, captionLines, paletteOf, plot } from './chart.js';
+
+const TITLE = 'Acceleration band of a robot joint under model uncertainty';
+const SIZE = { width: 960, height: 600 };
+const PIXEL_RATIO = 2;
+
+// The page's legend, in the same order and words.
+const LEGEND = [
+  { label: 'a_max', text: 'allowed band [a_min, a_max]', pointStyle: 'rect' },
+  { label: 'nominal a', text: 'nominal prediction a = a_des', pointStyle: 'line' },
+  { label: 'selected a', text: 'selected actual model', pointStyle: 'line' },
+  { label: 'band end', text: 'band ends at the current a_des', pointStyle: 'circle' },
+];
+
+// Chart.js styles a point-style legend item like the dataset's points, which
+// have no dashes; the nominal line's dash comes from the dataset itself.
+function legendLabels(chart) {
+  const items = Legend.defaults.labels.generateLabels(chart);
+  return LEGEND.map(({ label, ...shown }) => ({
+    ...items.find((item) => item.text === label),
+    lineDash: chart.data.datasets.find((set) => set.label === label).borderDash,
+    ...shown,
+  }));
+}
+
+const paper = {
+  id: 'paper',
+  beforeDraw({ ctx, width, height }) {
+    ctx.save();
+    ctx.fillStyle = '#ffffff';
+    ctx.fillRect(0, 0, width, height);
+    ctx.restore();
+  },
+};
+
+// The PNG of one evaluated state. holder is an element of the lab: the
+// canvas is laid out inside it, hidden, so it takes the lab's fonts.
+export function figurePng(holder, result, state) {
+  const frame = document.createElement('div');
+  frame.className = 'figure-render';
+  const canvas = document.createElement('canvas');
+  frame.append(canvas);
+  holder.append(frame);
+  const palette = paletteOf(holder);
+  const chart = buildChart(canvas, palette, {
+    responsive: false,
+    devicePixelRatio: PIXEL_RATIO,
+    layout: { padding: 16 },
+    plugins: {
+      title: { display: true, text: TITLE, font: { size: 18, weight: '600' }, color: palette.text },
+      subtitle: { display: true, text: captionLines(result, state), font: { size: 13 }, color: palette.text, padding: { bottom: 8 } },
+      legend: { display: true, labels: { usePointStyle: true, generateLabels: legendLabels, color: palette.text } },
+    },
+  }, [paper]);
+  chart.resize(SIZE.width, SIZE.height);
+  plot(chart, result, state);
+  return new Promise((resolve, reject) => {
+    canvas.toBlob((blob) => {
+      chart.destroy();
+      frame.remove();
+      if (blob) resolve(blob);
+      else reject(new Error('the browser could not encode the figure as PNG'));
+    }, 'image/png');
+  });
+}

@@ -1,0 +1,179 @@
+// mountLab(element, options): one lab inside element. A lab owns everything
+// under its root: the markup (from template.js), its ids (prefixed with its
+// id), its state and its listeners, so two labs on one page never meet; they
+// share only the core, whose calls are pure. The page, the embed, the single
+// file and every host page mount labs this way. This module is also the
+// mount API's bundle entry (build/site/accel-lab.js).
+import { createActions } from './actions.js';
+import { createChart } from './chart.js';
+import { createChoices } from './choices.js';
+import { createControls } from './controls.js';
+import { sharedCore } from './core.js';
+import { evaluate } from './evaluate.js';
+import { showNote } from './note.js';
+import { applyState, publicState, readOptions } from './options.js';
+import { createPlotTable } from './plot-table.js';
+import { createReadouts } from './readouts.js';
+import { createState } from './state.js';
+import { createLabMarkup } from './template.js';
+import { queryFor } from './url.js';
+
+// Where each quantity's control sits, in order.
+const CONTROL_GROUPS = {
+  'box-controls': ['jHat', 'rJ', 'bHat', 'rB', 'dMax'],
+  'command-controls': ['v', 'aDes'],
+  'sweep-controls': ['aFrom', 'aTo'],
+  'position-controls': ['sJ', 'sB', 'sD'],
+};
+
+const CERTIFIED_NOTE = 'This link asks for certified bounds, which this version of the lab cannot compute yet: '
+  + 'the values shown are the round-to-nearest ones.';
+
+const mountedIds = new Set();
+let mounted = 0;
+// accel-lab-1, accel-lab-2, ..., skipping any a caller chose.
+function nextId() {
+  let id;
+  do id = `accel-lab-${++mounted}`; while (mountedIds.has(id));
+  return id;
+}
+
+// Removes the parts the view does not show, before anything is built in them.
+function removeUnshown(root, view) {
+  const part = (name) => root.querySelector(`[data-part="${name}"]`);
+  for (const name of ['positions', 'reset', 'actions']) if (!view.controls.includes(name)) part(name).remove();
+  if (view.presets.length === 0) part('presets-panel').remove();
+  if (view.embed) part('lesson').remove();
+}
+
+// Then every group and panel left with no control, so no empty frame or
+// stray heading remains, and marks the layout the CSS should use.
+function removeEmpty(root, view) {
+  const empty = (element) => !element.querySelector('.control, .position, .reset');
+  for (const group of [...root.querySelectorAll('[data-group]')].reverse()) if (empty(group)) group.remove();
+  const controls = root.querySelector('[data-part="controls-panel"]');
+  if (empty(controls)) controls.remove();
+  root.classList.toggle('is-embed', view.embed);
+  root.classList.toggle('no-controls', !root.contains(controls));
+  root.classList.toggle('no-presets', view.presets.length === 0);
+}
+
+/**
+ * Mounts a lab in element (which must be in the document) and resolves, once
+ * the core is loaded and the lab has drawn, to its handle. options: the
+ * state (jHat, ..., certified, preset), the view (embed, controls, presets),
+ * id (the prefix of its ids) and linkBase (where its links point).
+ */
+export async function mountLab(element, options = {}) {
+  if (!(element instanceof Element) || !element.isConnected) {
+    throw new TypeError('mountLab needs an element that is in the document');
+  }
+  const { state: initial, view, id = nextId(), linkBase } = readOptions(options);
+  if (mountedIds.has(id)) throw new TypeError(`a lab with id ${id} is already mounted`);
+  // By default links open the full lab, index.html beside this bundle.
+  const base = new URL(linkBase ?? new URL('./', import.meta.url), document.baseURI);
+
+  const idFor = (name) => `${id}-${name}`;
+  const root = createLabMarkup(idFor);
+  const part = (name) => root.querySelector(`[data-part="${name}"]`);
+  removeUnshown(root, view);
+  mountedIds.add(id);
+  element.append(root);
+
+  // Everything is built before the core arrives, so the lab shows its
+  // controls at once and only the numbers wait.
+  const state = createState(initial);
+  let lastEdited = null;
+  const controls = createControls(idFor, (key, value) => {
+    lastEdited = key;
+    state.set({ [key]: value });
+  });
+  for (const [name, keys] of Object.entries(CONTROL_GROUPS)) {
+    controls.mount(part(name), keys.filter((key) => view.controls.includes(key)));
+  }
+  const choices = createChoices(
+    { presetList: part('presets'), positionList: part('positions'), resetButton: part('reset') },
+    state,
+    { presets: view.presets, radioName: idFor('position') },
+  );
+  removeEmpty(root, view);
+
+  const chart = createChart(part('plot'), { emptyNote: part('plot-empty'), captionText: part('plot-caption') });
+  const readouts = createReadouts(part('readouts'));
+  const table = createPlotTable(part('plot-data'));
+  const link = () => new URL(queryFor(state.get(), view), base).href;
+  let latest = null;
+  const actions = part('actions') && createActions({
+    container: part('actions'),
+    copyLink: part('copy-link'),
+    downloadPng: part('download-png'),
+    downloadCsv: part('download-csv'),
+    status: part('actions-status'),
+    linkField: part('link-field'),
+  }, { link, latest: () => latest });
+
+  controls.sync(state.get());
+  choices.sync(state.get());
+  actions?.render({});
+
+  let core;
+  try {
+    core = await sharedCore();
+  } catch (error) {
+    showNote(part('global-error'), `The lab could not start: ${error.message}`);
+    throw error;
+  }
+  function render(current) {
+    const result = evaluate(core, current);
+    latest = { state: current, result };
+    controls.sync(current);
+    choices.sync(current);
+    showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
+    showNote(part('mode-note'), current.certified ? CERTIFIED_NOTE : '');
+    readouts.render(result);
+    chart.render(result, current);
+    table.render(result);
+    actions?.render(result);
+  }
+  state.subscribe(render);
+  render(state.get());
+  root.dataset.ready = 'true';
+
+  let destroyed = false;
+  const alive = () => {
+    if (destroyed) throw new Error(`the lab ${id} was destroyed`);
+  };
+  const handle = Object.freeze({
+    id,
+    // The Chart.js instance, for reading the plotted datasets.
+    chart: chart.chart,
+    getState: () => publicState(state.get()),
+    setState(patch) {
+      alive();
+      state.set(applyState(state.get(), patch));
+    },
+    on(event, listener) {
+      alive();
+      if (event !== 'change') throw new TypeError(`unknown lab event ${String(event)}; there is only 'change'`);
+      if (typeof listener !== 'function') throw new TypeError("on('change', listener) needs a function");
+      // A failing listener is reported, not thrown into the lab's redraw, so
+      // a bug in the host page cannot leave this lab half drawn.
+      return state.subscribe(() => {
+        try {
+          listener(handle.getState());
+        } catch (error) {
+          reportError(error);
+        }
+      });
+    },
+    link,
+    destroy() {
+      if (destroyed) return;
+      destroyed = true;
+      chart.destroy();
+      root.remove();
+      mountedIds.delete(id);
+    },
+  });
+  return handle;
+}

@@ -1,0 +1,190 @@
+// The lab's markup, the one copy of it: every page that shows a lab (the
+// page, an embed, the demo, a host using mountLab) gets it from here. It is
+// static text owned by this module, parsed once; nothing from a URL or a
+// message is ever put into it as HTML. Parts the code fills carry data-part;
+// ids exist only for label and ARIA links, and every lab prefixes its own, so
+// two labs on one page never share one. The panels are headed but are not
+// landmarks: two labs on a page would repeat every landmark's name, and the
+// host page decides the landmarks (the lab's page puts it in <main>).
+
+const LAB = `
+<div class="accel-lab">
+  <div class="lab">
+    <div class="panel presets" data-part="presets-panel">
+      <h2 class="group-title" id="presets-title">Presets</h2>
+      <div class="preset-list" data-part="presets" role="group" aria-labelledby="presets-title"></div>
+    </div>
+
+    <div class="panel controls" data-part="controls-panel">
+      <h2 class="visually-hidden">Controls</h2>
+
+      <fieldset class="group" data-group="box">
+        <legend class="group-title">Nominal model and its box</legend>
+        <div class="control-list" data-part="box-controls"></div>
+      </fieldset>
+
+      <fieldset class="group" data-group="command">
+        <legend class="group-title">State and command</legend>
+        <div class="control-list" data-part="command-controls"></div>
+        <div class="sweep" data-group="sweep">
+          <p class="sweep-title">The plot sweeps a<sub>des</sub> over</p>
+          <div class="control-list sweep-list" data-part="sweep-controls"></div>
+        </div>
+      </fieldset>
+
+      <fieldset class="group" data-group="position">
+        <legend class="group-title">Selected actual model</legend>
+        <p class="hint">A fixed relative position in the box: −1 is the lower end of a range, +1 the upper end. Change a half-width and the selected joint moves with the box.</p>
+        <div class="position-list" data-part="positions" role="radiogroup" aria-label="Named positions in the box"></div>
+        <div class="control-list" data-part="position-controls"></div>
+      </fieldset>
+
+      <button type="button" class="reset" data-part="reset">Reset everything</button>
+    </div>
+
+    <div class="panel figure">
+      <h2 class="visually-hidden">The acceleration band over the requested acceleration</h2>
+      <ul class="legend">
+        <li><span class="swatch swatch-band"></span><span>allowed band [a<sub>min</sub>, a<sub>max</sub>]</span></li>
+        <li><span class="swatch swatch-nominal"></span><span>nominal prediction a = a<sub>des</sub></span></li>
+        <li><span class="swatch swatch-selected"></span><span>selected actual model</span></li>
+        <li><span class="swatch swatch-marker"></span><span>band ends at the current a<sub>des</sub></span></li>
+      </ul>
+      <div class="plot-frame">
+        <canvas data-part="plot" role="img" aria-label="Plot of the acceleration band over the requested acceleration" aria-describedby="plot-caption"></canvas>
+        <p id="plot-empty" class="plot-empty" data-part="plot-empty" hidden>No band: an input breaks a rule of the model (see its message).</p>
+      </div>
+      <p id="plot-caption" class="plot-caption" data-part="plot-caption"></p>
+      <p class="note" data-part="mode-note" role="status" hidden></p>
+      <p class="note is-error" data-part="global-error" role="alert" hidden></p>
+    </div>
+
+    <div class="actions" data-part="actions" role="group" aria-label="Share and export">
+      <button type="button" data-part="copy-link">Copy link</button>
+      <button type="button" data-part="download-png">Download PNG</button>
+      <button type="button" data-part="download-csv">Download CSV</button>
+      <p class="actions-status" data-part="actions-status" role="status"></p>
+      <input class="link-field" data-part="link-field" type="text" readonly aria-label="Link to this setup" hidden>
+    </div>
+
+    <div class="panel readouts" data-part="readouts">
+      <h2 class="panel-title">At the current request a<sub>des</sub></h2>
+      <div class="readout-group">
+        <dl class="readout-list">
+          <div class="readout"><dt>Command torque τ = Ĵ a<sub>des</sub> + B̂ v</dt><dd data-readout="torque"></dd></div>
+          <div class="readout"><dt>Numerator range [N<sub>min</sub>, N<sub>max</sub>]</dt><dd data-readout="numerator"></dd></div>
+          <div class="readout is-key"><dt>Acceleration range [a<sub>min</sub>, a<sub>max</sub>]</dt><dd data-readout="acceleration"></dd></div>
+          <div class="readout"><dt>Worst absolute error</dt><dd data-readout="worst-error"></dd></div>
+        </dl>
+      </div>
+
+      <div class="readout-group">
+        <h3 class="readout-subtitle">Selected actual model</h3>
+        <dl class="readout-list">
+          <div class="readout"><dt>Inertia J</dt><dd data-readout="selected-j"></dd></div>
+          <div class="readout"><dt>Damping B</dt><dd data-readout="selected-b"></dd></div>
+          <div class="readout"><dt>Disturbance d</dt><dd data-readout="selected-d"></dd></div>
+          <div class="readout is-selected"><dt>Its acceleration a</dt><dd data-readout="selected-acceleration"></dd></div>
+          <div class="readout"><dt>Its error a − a<sub>des</sub></dt><dd data-readout="selected-error"></dd></div>
+        </dl>
+      </div>
+
+      <div class="readout-group candidates-group">
+        <h3 class="readout-subtitle">The four candidates N/J (rad/s²)</h3>
+        <table class="candidates">
+          <thead>
+            <tr>
+              <td></td>
+              <th scope="col">J<sub>min</sub> = <span data-box-end="inertia-min"></span></th>
+              <th scope="col">J<sub>max</sub> = <span data-box-end="inertia-max"></span></th>
+            </tr>
+          </thead>
+          <tbody>
+            <tr>
+              <th scope="row">N<sub>min</sub></th>
+              <td data-candidate="min-min"></td>
+              <td data-candidate="min-max"></td>
+            </tr>
+            <tr>
+              <th scope="row">N<sub>max</sub></th>
+              <td data-candidate="max-min"></td>
+              <td data-candidate="max-max"></td>
+            </tr>
+          </tbody>
+        </table>
+        <p class="extremes" data-readout="extremes"></p>
+      </div>
+      <details class="plot-data" data-part="plot-data">
+        <summary>The plotted values as a table</summary>
+        <div class="table-scroll">
+          <table>
+            <thead>
+              <tr><th scope="col">a<sub>des</sub> (rad/s²)</th><th scope="col">a<sub>min</sub></th><th scope="col">a<sub>max</sub></th><th scope="col">selected a</th></tr>
+            </thead>
+            <tbody></tbody>
+          </table>
+        </div>
+      </details>
+    </div>
+
+    <div class="panel lesson" data-part="lesson">
+      <h2 class="panel-title">What the band means</h2>
+      <p>A rigid joint turns in a horizontal plane: J a = τ − B v + d, with J &gt; 0 and B ≥ 0. The command uses the nominal model, τ = Ĵ a<sub>des</sub> + B̂ v, so it predicts a = a<sub>des</sub>.</p>
+      <p>The box allows every combination of J in [Ĵ − r<sub>J</sub>, Ĵ + r<sub>J</sub>], B in [B̂ − r<sub>B</sub>, B̂ + r<sub>B</sub>] and d in [−D, D]. The speed v and the torque τ are exact; there is no sensor noise, clipping or motor dynamics.</p>
+      <p>The band is the smallest interval holding every acceleration the box allows, at one instant. It is a deterministic range: it carries no probability or confidence level, and says nothing about a joint outside the box.</p>
+      <h3 class="readout-subtitle">Try</h3>
+      <ul class="try">
+        <li>Negative acceleration: which inertia end gives the most negative a?</li>
+        <li>Zero acceleration command: the nominal model predicts 0, yet both signs are possible.</li>
+        <li>Inertia uncertainty only, then set a<sub>des</sub> = 0: the interval collapses.</li>
+        <li>Exact nominal model: the band collapses onto the lines.</li>
+      </ul>
+    </div>
+  </div>
+</div>`;
+
+// One quantity's control; controls.js fills it and links its ids.
+const CONTROL = `
+<div class="control">
+  <div class="control-head">
+    <label class="control-label"><span class="symbol"><span class="symbol-base"></span><sub></sub></span> <span class="control-name"></span></label>
+  </div>
+  <div class="control-inputs">
+    <input type="range">
+    <input type="number" inputmode="decimal">
+    <span class="unit"></span>
+  </div>
+  <p class="control-message" role="alert"></p>
+</div>`;
+
+const REFERENCE_ATTRIBUTES = ['for', 'aria-labelledby', 'aria-describedby', 'aria-controls'];
+
+let parsed = null;
+function templates() {
+  parsed ??= Object.fromEntries(Object.entries({ lab: LAB, control: CONTROL }).map(([name, html]) => {
+    const template = document.createElement('template');
+    template.innerHTML = html.trim();
+    return [name, template.content.firstElementChild];
+  }));
+  return parsed;
+}
+
+// Rewrites every id in root, and every attribute naming one, through idFor.
+function prefixIds(root, idFor) {
+  for (const element of root.querySelectorAll('[id]')) element.id = idFor(element.id);
+  for (const name of REFERENCE_ATTRIBUTES) {
+    for (const element of root.querySelectorAll(`[${name}]`)) {
+      element.setAttribute(name, element.getAttribute(name).split(/\s+/).map(idFor).join(' '));
+    }
+  }
+}
+
+// A fresh copy of the lab's markup with its ids made by idFor.
+export function createLabMarkup(idFor) {
+  const root = templates().lab.cloneNode(true);
+  prefixIds(root, idFor);
+  return root;
+}
+
+// A fresh, empty control for controls.js.
+export const createControlMarkup = () => templates().control.cloneNode(true);
