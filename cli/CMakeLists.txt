@@ -5,6 +5,7 @@ add_library(accel_cli STATIC
   json_writer.cpp
   report.cpp
   seed_example.cpp
+  trajectory.cpp
 )
 target_include_directories(accel_cli PUBLIC .)
 target_link_libraries(accel_cli PUBLIC accel_core)

@@ -1,6 +1,5 @@
 // accel-bounds: the acceleration bound of the lesson from the command line.
 #include <cctype>
-#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -10,8 +9,10 @@
 
 #include "accel/parameters.hpp"
 #include "batch.hpp"
+#include "number.hpp"
 #include "report.hpp"
 #include "seed_example.hpp"
+#include "trajectory.hpp"
 
 namespace {
 
@@ -20,6 +21,7 @@ using namespace accel;
 constexpr const char* kUsage = R"(Usage:
   accel-bounds [box] [state] [--actual-j X --actual-b X --actual-d X | --s-j X --s-b X --s-d X] [--json]
   accel-bounds --batch        JSON Lines on stdin -> one JSON line per input line on stdout
+  accel-bounds --trajectory FILE [box]   CSV samples v,a_des -> their bounds as CSV (FILE - is stdin)
   accel-bounds --example      the lesson's Python example output
   accel-bounds --help
 
@@ -44,6 +46,12 @@ Output:
 --batch lines use the keys jHat, bHat, rJ, rB, dMax (or jMin, jMax, bMin, bMax,
 dMin, dMax), v, and aDes or torque; the answer is {"torque", "numerator",
 "acceleration", "worstError"} or {"error": "..."}.
+
+--trajectory reads CSV: the header v,a_des, then one sample a line. It writes
+v,a_des,torque,a_min,a_max,worst_error for every sample, under the nominal
+command and the box given by the box flags. The file's errors name the line;
+the bound's name the sample: v[i] is the sample on line i + 2.
+
 Exit status: 0 on success, 2 on invalid input or usage.
 )";
 
@@ -65,18 +73,12 @@ struct Options {
   ParameterSet parameters;
   std::map<std::string, double> selection;  // --actual-* or --s-*
   bool json = false;
+  std::optional<std::string> trajectory;  // the CSV file, - for stdin
 };
 
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "accel-bounds: %s\n(see accel-bounds --help)\n", message.c_str());
   return 2;
-}
-
-std::optional<double> number(std::string_view text) {
-  double value = 0;
-  const auto parsed = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (parsed.ec != std::errc{} || parsed.ptr != text.data() + text.size()) return std::nullopt;
-  return value;
 }
 
 // The lesson's default case; a flag of the other box form or --torque
@@ -133,6 +135,23 @@ int run_single(const Options& options) {
   return 0;
 }
 
+int run_trajectory(const Options& options) {
+  const ParameterSet& given = options.parameters;
+  if (given.velocity || given.a_des || given.torque || !options.selection.empty() || options.json) {
+    return usage_error("--trajectory takes only the box options: v and a_des come from the file");
+  }
+  const auto family = resolve_family(with_defaults(given));
+  if (!family.ok()) return usage_error(family.error());
+  const std::string& path = *options.trajectory;
+  std::FILE* in = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
+  if (!in) return usage_error("cannot read " + path);
+  const auto error = cli::run_trajectory(family.value(), in, stdout);
+  if (in != stdin) std::fclose(in);
+  if (!error) return 0;
+  std::string message = path == "-" ? "stdin" : path;
+  return usage_error(message.append(": ").append(*error));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,6 +175,11 @@ int main(int argc, char** argv) {
       options.json = true;
       continue;
     }
+    if (arg == "--trajectory") {
+      if (i + 1 >= argc) return usage_error("--trajectory expects a file name (- for stdin)");
+      options.trajectory = argv[++i];
+      continue;
+    }
     std::optional<double> ParameterSet::*field = nullptr;
     for (const auto& name : parameter_names()) {
       if (flag_for(name.key) == arg) field = name.field;
@@ -168,7 +192,7 @@ int main(int argc, char** argv) {
       return usage_error("unknown option " + std::string(arg));
     }
     if (i + 1 >= argc) return usage_error(std::string(arg) + " expects a number");
-    const auto value = number(argv[++i]);
+    const auto value = cli::number(argv[++i]);
     if (!value) {
       return usage_error(std::string(arg) + " expects a number, got '" + argv[i] + "'");
     }
@@ -178,5 +202,5 @@ int main(int argc, char** argv) {
       options.selection[std::string(arg)] = *value;
     }
   }
-  return run_single(options);
+  return options.trajectory ? run_trajectory(options) : run_single(options);
 }

@@ -5,5 +5,6 @@ add_library(accel_core
   src/expansion.cpp
   src/number_text.cpp
   src/parameters.cpp
+  src/trajectory.cpp
 )
 target_include_directories(accel_core PUBLIC include)

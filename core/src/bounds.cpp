@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <string>
+#include <string_view>
 
 #include "accel/number_text.hpp"
 
@@ -10,13 +12,25 @@ namespace accel {
 namespace {
 
 // A broken rule reads "<rule>, got <value>", e.g. "rJ must be >= 0, got -0.1".
-std::optional<InputError> unless(bool holds, const std::string& rule, double value) {
+// Its text is made only when it is broken: every call checks a dozen rules,
+// and making their strings up front cost a hundred times the bound itself.
+std::optional<InputError> unless(bool holds, std::string_view rule, double value) {
   if (holds) return std::nullopt;
-  return InputError{rule + ", got " + shortest_text(value)};
+  std::string message(rule);
+  message.append(", got ").append(shortest_text(value));
+  return InputError{message};
 }
 
-std::optional<InputError> unless_finite(const std::string& name, double value) {
-  return unless(std::isfinite(value), name + " must be finite", value);
+// The same for a rule whose text is composed, e.g. to quote a number.
+template <std::invocable RuleText>
+std::optional<InputError> unless(bool holds, RuleText rule, double value) {
+  if (holds) return std::nullopt;
+  return unless(false, rule(), value);
+}
+
+std::optional<InputError> unless_finite(std::string_view name, double value) {
+  return unless(
+      std::isfinite(value), [&] { return std::string(name).append(" must be finite"); }, value);
 }
 
 template <typename... Checks>
@@ -27,17 +41,20 @@ std::optional<InputError> first_broken(Checks... checks) {
   return broken;
 }
 
-std::optional<InputError> check_range(const std::string& symbol, Interval range) {
-  return first_broken(
-      [&] { return unless_finite(symbol + "_min", range.lo); },
-      [&] { return unless_finite(symbol + "_max", range.hi); },
-      [&]() -> std::optional<InputError> {
-        // The rule quotes a number: format it only when the rule is broken.
-        if (range.lo <= range.hi) return std::nullopt;
-        return unless(false,
-                      symbol + "_max must be >= " + symbol + "_min = " + shortest_text(range.lo),
-                      range.hi);
-      });
+std::optional<InputError> check_range(std::string_view lo_name, std::string_view hi_name,
+                                      Interval range) {
+  return first_broken([&] { return unless_finite(lo_name, range.lo); },
+                      [&] { return unless_finite(hi_name, range.hi); },
+                      [&] {
+                        return unless(
+                            range.lo <= range.hi,
+                            [&] {
+                              std::string rule(hi_name);
+                              rule.append(" must be >= ").append(lo_name).append(" = ");
+                              return rule.append(shortest_text(range.lo));
+                            },
+                            range.hi);
+                      });
 }
 
 std::optional<InputError> check_model(const JointModel& model) {
@@ -55,10 +72,6 @@ double acceleration_of(const JointModel& model, double torque, double velocity) 
   return (torque - model.damping * velocity + model.disturbance) / model.inertia;
 }
 
-double torque_for(const ModelFamily& family, double a_des, double velocity) {
-  return family.j_hat * a_des + family.b_hat * velocity;
-}
-
 // -1 gives the lower end, +1 the upper end exactly, 0 the centre.
 double at_position(Interval range, double position) {
   if (position == 1) return range.hi;
@@ -73,6 +86,29 @@ double at_position(Interval range, double position) {
 // offset being that endpoint's value at zero torque.
 double zero_crossing(const ModelFamily& family, double velocity, double offset) {
   return -(family.b_hat * velocity + offset) / family.j_hat;
+}
+
+// The evenly spaced requests and the kinks between them, in order. The grid
+// is sorted already (rounding is monotone), so each kink goes in at its place
+// instead of sorting the whole.
+std::vector<double> band_requests(const ModelFamily& family, double velocity,
+                                  const SweepRange& range) {
+  std::vector<double> a_des;
+  a_des.reserve(range.points + 2);
+  a_des.resize(range.points);
+  const double step = (range.to - range.from) / (range.points - 1);
+  for (int i = 0; i + 1 < range.points; ++i) a_des[i] = range.from + step * i;
+  a_des.back() = range.to;
+  const Interval zero_torque_numerator = numerator_range(family, 0, velocity);
+  for (const double kink : {zero_crossing(family, velocity, zero_torque_numerator.lo),
+                            zero_crossing(family, velocity, zero_torque_numerator.hi)}) {
+    if (kink > range.from && kink < range.to) {
+      a_des.insert(std::lower_bound(a_des.begin(), a_des.end(), kink), kink);
+    }
+  }
+  // Neighbouring requests may round to the same double, or a kink meet a point.
+  a_des.erase(std::unique(a_des.begin(), a_des.end()), a_des.end());
+  return a_des;
 }
 
 constexpr int kMaxSweepPoints = 10'000'000;
@@ -105,20 +141,22 @@ Result<ModelFamily> family_from_half_widths(const HalfWidths& w) {
 }
 
 Result<ModelFamily> family_from_ranges(const ModelFamily& f) {
-  const auto broken = first_broken(
-      [&] { return unless_finite("Jhat", f.j_hat); },
-      [&] { return unless_finite("Bhat", f.b_hat); }, [&] { return check_range("J", f.inertia); },
-      [&] { return check_range("B", f.damping); }, [&] { return check_range("d", f.disturbance); },
-      [&] { return unless(f.inertia.lo > 0, "J_min must be > 0", f.inertia.lo); },
-      [&] { return unless(f.damping.lo >= 0, "B_min must be >= 0", f.damping.lo); },
-      [&] { return unless(f.j_hat > 0, "Jhat must be > 0", f.j_hat); },
-      [&] { return unless(f.b_hat >= 0, "Bhat must be >= 0", f.b_hat); });
+  const auto broken =
+      first_broken([&] { return unless_finite("Jhat", f.j_hat); },
+                   [&] { return unless_finite("Bhat", f.b_hat); },
+                   [&] { return check_range("J_min", "J_max", f.inertia); },
+                   [&] { return check_range("B_min", "B_max", f.damping); },
+                   [&] { return check_range("d_min", "d_max", f.disturbance); },
+                   [&] { return unless(f.inertia.lo > 0, "J_min must be > 0", f.inertia.lo); },
+                   [&] { return unless(f.damping.lo >= 0, "B_min must be >= 0", f.damping.lo); },
+                   [&] { return unless(f.j_hat > 0, "Jhat must be > 0", f.j_hat); },
+                   [&] { return unless(f.b_hat >= 0, "Bhat must be >= 0", f.b_hat); });
   if (broken) return *broken;
   return f;
 }
 
 Result<Command> nominal_command(const ModelFamily& family, double velocity, double a_des) {
-  const double torque = torque_for(family, a_des, velocity);
+  const double torque = nominal_torque(family, velocity, a_des);
   const auto broken = first_broken(
       [&] { return unless_finite("v", velocity); }, [&] { return unless_finite("a_des", a_des); },
       [&] { return unless_finite("tau = Jhat a_des + Bhat v", torque); });
@@ -131,21 +169,6 @@ Result<Command> applied_torque(double velocity, double torque) {
                                    [&] { return unless_finite("tau", torque); });
   if (broken) return *broken;
   return Command{velocity, torque, std::nullopt};
-}
-
-Interval numerator_range(const ModelFamily& family, double torque, double velocity) {
-  const double with_b_min = -family.damping.lo * velocity;
-  const double with_b_max = -family.damping.hi * velocity;
-  return {torque + std::min(with_b_min, with_b_max) + family.disturbance.lo,
-          torque + std::max(with_b_min, with_b_max) + family.disturbance.hi};
-}
-
-Interval acceleration_range(const ModelFamily& family, Interval numerator) {
-  // Rounding is monotone, so the floating-point minimum of the four
-  // quotients is the one the real-arithmetic argument picks by sign.
-  const Interval j = family.inertia;
-  return {numerator.lo >= 0 ? numerator.lo / j.hi : numerator.lo / j.lo,
-          numerator.hi >= 0 ? numerator.hi / j.lo : numerator.hi / j.hi};
 }
 
 Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const Command& command) {
@@ -169,8 +192,7 @@ Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const 
                                    [&] { return unless_finite("a_max", bounds.acceleration.hi); });
   if (broken) return InputError{broken->message + " (out of double range)"};
   if (command.a_des) {
-    bounds.worst_error = std::max(std::abs(bounds.acceleration.lo - *command.a_des),
-                                  std::abs(bounds.acceleration.hi - *command.a_des));
+    bounds.worst_error = worst_error(bounds.acceleration, *command.a_des);
   }
   return bounds;
 }
@@ -191,8 +213,9 @@ Result<ModelResponse> model_response(const ModelFamily& family, const Command& c
 }
 
 Result<JointModel> model_at(const ModelFamily& family, const BoxPosition& position) {
-  const auto in_unit_range = [](const std::string& name, double s) {
-    return unless(s >= -1 && s <= 1, name + " must be in [-1, 1]", s);
+  const auto in_unit_range = [](std::string_view name, double s) {
+    return unless(
+        s >= -1 && s <= 1, [&] { return std::string(name).append(" must be in [-1, 1]"); }, s);
   };
   const auto broken = first_broken([&] { return in_unit_range("sJ", position.inertia); },
                                    [&] { return in_unit_range("sB", position.damping); },
@@ -210,43 +233,49 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
       [&] { return unless_finite("sweep from", range.from); },
       [&] { return unless_finite("sweep to", range.to); },
       [&] {
-        return unless(range.from < range.to,
-                      "sweep to must be > sweep from = " + shortest_text(range.from), range.to);
+        return unless(
+            range.from < range.to,
+            [&] {
+              return std::string("sweep to must be > sweep from = ") + shortest_text(range.from);
+            },
+            range.to);
       },
       [&] { return unless_finite("sweep to - from", range.to - range.from); },
       [&] { return unless(range.points >= 2, "sweep points must be >= 2", range.points); },
       [&] {
-        return unless(range.points <= kMaxSweepPoints,
-                      "sweep points must be <= " + std::to_string(kMaxSweepPoints), range.points);
+        return unless(
+            range.points <= kMaxSweepPoints,
+            [] { return "sweep points must be <= " + std::to_string(kMaxSweepPoints); },
+            range.points);
       },
       [&] { return selected ? check_model(*selected) : std::nullopt; });
   if (broken) return *broken;
 
   Band band;
-  std::vector<double>& a_des = band.a_des;
-  const double step = (range.to - range.from) / (range.points - 1);
-  for (int i = 0; i + 1 < range.points; ++i) a_des.push_back(range.from + step * i);
-  a_des.push_back(range.to);
-  const Interval zero_torque_numerator = numerator_range(family, 0, velocity);
-  for (const double kink : {zero_crossing(family, velocity, zero_torque_numerator.lo),
-                            zero_crossing(family, velocity, zero_torque_numerator.hi)}) {
-    if (kink > range.from && kink < range.to) a_des.push_back(kink);
-  }
-  std::sort(a_des.begin(), a_des.end());
-  a_des.erase(std::unique(a_des.begin(), a_des.end()), a_des.end());
-
+  band.a_des = band_requests(family, velocity, range);
+  const std::vector<double>& a_des = band.a_des;
   const std::size_t n = a_des.size();
   band.a_min.resize(n);
   band.a_max.resize(n);
   band.nominal = a_des;
-  if (selected) band.selected.resize(n);
+  // A copy the output stores cannot alias, so the loop need not reload it.
+  const ModelFamily f = family;
   for (std::size_t i = 0; i < n; ++i) {
-    const double torque = torque_for(family, a_des[i], velocity);
-    const Interval a = acceleration_range(family, numerator_range(family, torque, velocity));
+    const double torque = nominal_torque(f, velocity, a_des[i]);
+    const Interval a = acceleration_range(f, numerator_range(f, torque, velocity));
     band.a_min[i] = a.lo;
     band.a_max[i] = a.hi;
-    if (selected) band.selected[i] = acceleration_of(*selected, torque, velocity);
-    if (!std::isfinite(a.lo) || !std::isfinite(a.hi) ||
+  }
+  if (selected) {
+    const JointModel model = *selected;
+    band.selected.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      band.selected[i] = acceleration_of(model, nominal_torque(f, velocity, a_des[i]), velocity);
+    }
+  }
+  // Checked after the loops, which keeps them free of branches.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(band.a_min[i]) || !std::isfinite(band.a_max[i]) ||
         (selected && !std::isfinite(band.selected[i]))) {
       return InputError{"the band is out of double range at a_des = " + shortest_text(a_des[i])};
     }

@@ -26,6 +26,7 @@ const calls = [
   (p) => core.sweep(p, range),
   (p) => core.actual(p, model),
   (p) => core.selectedModel(p, position),
+  (p) => core.trajectory(p, { v: [1], aDes: [1] }),
 ];
 const nonNumbers = [
   ['1', 'string'], [null, 'null'], [true, 'boolean'], [{}, 'object'], [[1], 'object'],

@@ -55,6 +55,7 @@ export async function loadCore(options = {}) {
     sweep: (params, range) => unwrap(module.sweep(params, range)),
     actual: (params, model) => unwrap(module.actual(params, model)),
     selectedModel: (params, position) => unwrap(module.selectedModel(params, position)),
+    trajectory: (params, samples) => unwrap(module.trajectory(params, samples)),
     // For leak checks: the heap, the bytes malloc holds, and the JS values the binding holds.
     memoryUsage: () => ({
       heapBytes: module.HEAPU8.length,

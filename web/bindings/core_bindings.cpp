@@ -1,7 +1,8 @@
 // The Embind layer: reads JS objects into the core's types and writes the
 // core's results back as JS objects. Every rule and every message about the
 // model is the core's; this file only checks that each value is a number under
-// a known key (and that sweep points fit the core's int).
+// a known key (and that sweep points fit the core's int, and that trajectory
+// samples are arrays of numbers).
 //
 // Nothing here throws. A failure comes back as its message, a string, which
 // web/api/index.mjs turns into an AccelInputError: a C++ exception would reach
@@ -23,6 +24,7 @@
 #include "accel/bounds.hpp"
 #include "accel/number_text.hpp"
 #include "accel/parameters.hpp"
+#include "accel/trajectory.hpp"
 
 namespace accel::wasm {
 namespace {
@@ -249,6 +251,56 @@ val selected_model(const val& parameters, const val& position) {
   return out;
 }
 
+// The samples of a Float64Array, or an array of numbers, copied into the heap
+// at once by TypedArray.set rather than one val access a sample.
+Result<std::vector<double>> samples_from(const val& samples, const std::string& name) {
+  static const val float64_array = val::global("Float64Array");
+  static const val array = val::global("Array");
+  if (!samples.instanceof (float64_array)) {
+    if (!array.call<bool>("isArray", samples)) {
+      return InputError{name + " must be a Float64Array or an array of numbers, got " +
+                        type_name(samples)};
+    }
+    const int count = samples["length"].as<int>();
+    for (int i = 0; i < count; ++i) {
+      if (!samples[i].isNumber()) {
+        return InputError{name + "[" + std::to_string(i) + "] must be a number, got " +
+                          type_name(samples[i])};
+      }
+    }
+  }
+  std::vector<double> values(samples["length"].as<std::size_t>());
+  val(emscripten::typed_memory_view(values.size(), values.data())).call<void>("set", samples);
+  return values;
+}
+
+val trajectory(const val& parameters, const val& samples) {
+  const auto given = parameters_from(parameters);
+  if (!given.ok()) return val(given.error());
+  // The samples give v and aDes, so those of the parameters are ignored, as in sweep.
+  const auto family = resolve_family(given.value());
+  if (!family.ok()) return val(family.error());
+  if (auto broken = check_object(samples, "samples")) return val(broken->message);
+  const auto known = [](const std::string& key) { return key == "v" || key == "aDes"; };
+  if (auto broken = check_keys(samples, "unknown samples key", known)) return val(broken->message);
+  for (const char* key : {"v", "aDes"}) {
+    if (samples[key].isUndefined()) return val(std::string("missing samples key ") + key);
+  }
+  const auto v = samples_from(samples["v"], "samples v");
+  if (!v.ok()) return val(v.error());
+  const auto a_des = samples_from(samples["aDes"], "samples aDes");
+  if (!a_des.ok()) return val(a_des.error());
+  const auto bounds = trajectory_bounds(family.value(), v.value(), a_des.value());
+  if (!bounds.ok()) return val(bounds.error());
+
+  val out = val::object();
+  out.set("torque", copy_out(bounds.value().torque));
+  out.set("lo", copy_out(bounds.value().a_min));
+  out.set("hi", copy_out(bounds.value().a_max));
+  out.set("worstError", copy_out(bounds.value().worst_error));
+  return out;
+}
+
 // Bytes malloc has handed out and not taken back, so that tests can see a leak
 // of any size; the heap size alone only changes once the free space runs out.
 double malloc_in_use() { return mallinfo().uordblks; }
@@ -261,5 +313,6 @@ EMSCRIPTEN_BINDINGS(accel_core) {
   emscripten::function("sweep", &accel::wasm::sweep);
   emscripten::function("actual", &accel::wasm::actual);
   emscripten::function("selectedModel", &accel::wasm::selected_model);
+  emscripten::function("trajectory", &accel::wasm::trajectory);
   emscripten::function("mallocInUse", &accel::wasm::malloc_in_use);
 }

@@ -11,7 +11,9 @@
 // Here it is evaluated in round-to-nearest floating point.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -79,10 +81,34 @@ struct AccelerationBounds {
 
 Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const Command& command);
 
-// The hot path behind acceleration_bounds and the sweep, without validation:
-// the caller guarantees a validated family and finite inputs.
-Interval numerator_range(const ModelFamily& family, double torque, double velocity);
-Interval acceleration_range(const ModelFamily& family, Interval numerator);
+// The hot path behind acceleration_bounds, the sweep and the trajectory,
+// without validation: the caller guarantees a validated family and finite
+// inputs. Inline, so that a loop over samples in any file compiles to plain
+// arithmetic rather than four calls a sample.
+inline double nominal_torque(const ModelFamily& family, double velocity, double a_des) {
+  return family.j_hat * a_des + family.b_hat * velocity;
+}
+
+inline Interval numerator_range(const ModelFamily& family, double torque, double velocity) {
+  const double with_b_min = -family.damping.lo * velocity;
+  const double with_b_max = -family.damping.hi * velocity;
+  return {torque + std::min(with_b_min, with_b_max) + family.disturbance.lo,
+          torque + std::max(with_b_min, with_b_max) + family.disturbance.hi};
+}
+
+inline Interval acceleration_range(const ModelFamily& family, Interval numerator) {
+  // Rounding is monotone, so the floating-point minimum of the four
+  // quotients is the one the real-arithmetic argument picks by sign. Picking
+  // the divisor, not the quotient, leaves no branch: loops over it vectorize.
+  const Interval j = family.inertia;
+  return {numerator.lo / (numerator.lo >= 0 ? j.hi : j.lo),
+          numerator.hi / (numerator.hi >= 0 ? j.lo : j.hi)};
+}
+
+// max |a - a_des| over the acceleration range.
+inline double worst_error(Interval acceleration, double a_des) {
+  return std::max(std::abs(acceleration.lo - a_des), std::abs(acceleration.hi - a_des));
+}
 
 // One particular model, e.g. the "actual" joint.
 struct JointModel {

@@ -1,0 +1,68 @@
+#include "accel/trajectory.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace accel {
+namespace {
+
+// The outputs are fresh vectors, so no two arrays overlap. Saying so with
+// __restrict lets Clang (the WebAssembly build) vectorize a loop over six
+// arrays, which it declines otherwise for the overlap checks it would need.
+void bound_samples(const ModelFamily& family, std::size_t n, const double* __restrict velocity,
+                   const double* __restrict a_des, double* __restrict torque,
+                   double* __restrict a_min, double* __restrict a_max, double* __restrict worst) {
+  for (std::size_t i = 0; i < n; ++i) {
+    torque[i] = nominal_torque(family, velocity[i], a_des[i]);
+    const Interval a = acceleration_range(family, numerator_range(family, torque[i], velocity[i]));
+    a_min[i] = a.lo;
+    a_max[i] = a.hi;
+    worst[i] = worst_error(a, a_des[i]);
+  }
+}
+
+// The rules and messages are those of one sample through nominal_command and
+// acceleration_bounds; only the sample's index is added to the leading symbol.
+InputError sample_error(const ModelFamily& family, double velocity, double a_des,
+                        std::size_t index) {
+  const auto command = nominal_command(family, velocity, a_des);
+  std::string message =
+      command.ok() ? acceleration_bounds(family, command.value()).error() : command.error();
+  std::string symbol_index = "[";
+  symbol_index.append(std::to_string(index)).append("]");
+  message.insert(message.find(' '), symbol_index);
+  return InputError{message};
+}
+
+}  // namespace
+
+Result<TrajectoryBounds> trajectory_bounds(const ModelFamily& family,
+                                           std::span<const double> velocity,
+                                           std::span<const double> a_des) {
+  if (velocity.size() != a_des.size()) {
+    std::string message = "v and a_des must have the same length, got ";
+    message.append(std::to_string(velocity.size()))
+        .append(" and ")
+        .append(std::to_string(a_des.size()));
+    return InputError{message};
+  }
+  const std::size_t n = velocity.size();
+  TrajectoryBounds out;
+  out.torque.resize(n);
+  out.a_min.resize(n);
+  out.a_max.resize(n);
+  out.worst_error.resize(n);
+  bound_samples(family, n, velocity.data(), a_des.data(), out.torque.data(), out.a_min.data(),
+                out.a_max.data(), out.worst_error.data());
+  // A sample fails the single-sample checks exactly when its a_min or a_max
+  // is not finite: a non-finite v, a_des, tau or N carries through to them
+  // (J is finite and > 0). Checking afterwards keeps the loop branch-free.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(out.a_min[i]) || !std::isfinite(out.a_max[i])) {
+      return sample_error(family, velocity[i], a_des[i], i);
+    }
+  }
+  return out;
+}
+
+}  // namespace accel
