@@ -30,7 +30,11 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
-std::string scratch(const std::string& name) { return ::testing::TempDir() + "accel_cli_" + name; }
+// Named after the running test, so that ctest -j runs them side by side.
+std::string scratch(const std::string& name) {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return ::testing::TempDir() + "accel_cli_" + test->name() + "_" + name;
+}
 
 CliRun run_cli(const std::string& args, const std::string& input = "") {
   const std::string in = scratch("in"), out = scratch("out"), err = scratch("err");
