@@ -1,8 +1,10 @@
 // A small static server for build/site on localhost. Run directly it serves
 // on PORT (default 8080) and prints the URL; tests import startServer() and
-// ask for port 0 to get a free one.
+// ask for port 0 to get a free one. It binds to 127.0.0.1 only, answers GET
+// and HEAD, and serves only the files inside its folder: no "..", no encoded
+// separators, no dotfiles, no symbolic link leading out.
 import { createReadStream } from 'node:fs';
-import { stat } from 'node:fs/promises';
+import { realpath, stat } from 'node:fs/promises';
 import { createServer } from 'node:http';
 import { extname, join, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -23,13 +25,23 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
 };
 
-// The page runs under this policy so that a stray inline script or a CDN
-// dependency fails here first. 'wasm-unsafe-eval' lets it compile the core.
-// No frame-ancestors and no X-Frame-Options: any course page may frame the
-// lab (embed=1); the lab reads nothing from its host.
+// The page runs under this policy so that a stray inline script, an eval or
+// a CDN dependency fails here first: nothing is allowed unless named, scripts
+// and styles come from the lab's own files only, and 'wasm-unsafe-eval' (not
+// 'unsafe-eval') lets it compile the core. No frame-ancestors and no
+// X-Frame-Options: any course page may frame the lab (embed=1); the lab
+// accepts no message from its host.
+export const CONTENT_SECURITY_POLICY = [
+  "default-src 'none'",
+  "script-src 'self' 'wasm-unsafe-eval'",
+  "style-src 'self'",
+  "img-src 'self' data:",
+  "connect-src 'self'",
+  "base-uri 'none'",
+  "form-action 'none'",
+].join('; ');
 const SECURITY_HEADERS = {
-  'Content-Security-Policy':
-    "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data:; object-src 'none'; base-uri 'none'; form-action 'none'",
+  'Content-Security-Policy': CONTENT_SECURITY_POLICY,
   'X-Content-Type-Options': 'nosniff',
 };
 
@@ -39,7 +51,7 @@ function send(response, status, text) {
 }
 
 // The file a request names inside root, or null when it names anything
-// outside it (.., an encoded slash, a NUL byte).
+// outside it (.., an encoded slash, a NUL byte) or a dotfile.
 function fileFor(root, url) {
   let path;
   try {
@@ -47,10 +59,18 @@ function fileFor(root, url) {
   } catch {
     return null;
   }
-  if (path.includes('\0')) return null;
+  if (path.includes('\0') || path.split(/[\\/]/).some((part) => part.startsWith('.'))) return null;
   if (path.endsWith('/')) path += 'index.html';
   const file = resolve(join(root, path));
   return file.startsWith(root + sep) ? file : null;
+}
+
+// Where the file really is must be inside root too: a link out is refused.
+async function servable(root, file) {
+  const real = await realpath(file).catch(() => null);
+  if (!real?.startsWith(root + sep)) return null;
+  const info = await stat(real);
+  return info.isFile() ? { file: real, info } : null;
 }
 
 async function handle(root, request, response) {
@@ -63,11 +83,12 @@ async function handle(root, request, response) {
     send(response, 403, 'forbidden');
     return;
   }
-  const info = await stat(file).catch(() => null);
-  if (!info?.isFile()) {
+  const found = await servable(root, file);
+  if (!found) {
     send(response, 404, 'not found');
     return;
   }
+  const { info } = found;
   response.writeHead(200, {
     'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream',
     'Content-Length': info.size,
@@ -75,12 +96,13 @@ async function handle(root, request, response) {
     ...SECURITY_HEADERS,
   });
   if (request.method === 'HEAD') response.end();
-  else createReadStream(file).pipe(response);
+  else createReadStream(found.file).pipe(response);
 }
 
 // Resolves once listening, with the URL and a close() that stops the server.
-export function startServer({ port = 8080, host = '127.0.0.1', root = SITE_DIR } = {}) {
-  const base = resolve(root);
+export async function startServer({ port = 8080, host = '127.0.0.1', root = SITE_DIR } = {}) {
+  // The real path, so that files are compared with what realpath gives them.
+  const base = await realpath(resolve(root));
   const server = createServer((request, response) => {
     handle(base, request, response).catch((error) => {
       if (!response.headersSent) send(response, 500, 'internal error');

@@ -1,60 +1,335 @@
-// axe-core's WCAG 2 A/AA and best-practice rules on the lab, as it opens, at
-// both sizes, and with an input that breaks a rule. axe is run through the
-// DevTools protocol, so the page's Content-Security-Policy stays as served.
+// Accessibility. axe-core's WCAG 2 A/AA and best-practice rules over every
+// view a student reaches: the default view at both sizes, each preset, an
+// input that breaks a rule, the data table and keyboard help open, embed mode,
+// dark mode, 200 % zoom (saving screenshots of the last two). A walk with the
+// keyboard alone reaches and operates every control in reading order; the
+// sliders' keys, their spoken values, the live region and the chart's text
+// alternative say what the lesson needs.
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
-import { createRequire } from 'node:module';
 import { after, before, test } from 'node:test';
-import { VIEWPORTS, openLab, startLab } from './harness.mjs';
+import {
+  SCREENSHOTS, VIEWPORTS, axeViolations, core, exactBounds, fixtures, openLab, readouts, startLab,
+} from './harness.mjs';
 
-const axeSource = await readFile(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
-
-async function violations(page) {
-  await page.evaluate(axeSource);
-  const result = await page.evaluate(() =>
-    window.axe.run(document, { runOnly: ['wcag2a', 'wcag2aa', 'best-practice'] }));
-  return result.violations.map((v) => `${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`);
-}
+const defaults = fixtures.defaults;
+const state = (page) => page.evaluate(() => window.accelLab.getState());
+// A focusable element by its id or part, a radio by its value, anything else
+// by its text; as source, to run in the page.
+const NAME_OF = `(element) => element.id || element.dataset.part
+  || (element.type === 'radio' ? 'radio ' + element.value : element.textContent.trim())`;
+const focused = (page) => page.evaluate(`(() => {
+  const element = document.activeElement;
+  return { name: (${NAME_OF})(element), id: element.id, tag: element.tagName, type: element.type,
+    text: element.textContent.trim(), dataset: { ...element.dataset } };
+})()`);
 
 let lab;
 before(async () => { lab = await startLab(); });
 after(async () => { await lab?.close(); });
 
-for (const [size, viewport] of Object.entries(VIEWPORTS)) {
-  test(`no axe violations at ${size} size`, async () => {
-    const page = await openLab(lab, '', viewport);
-    assert.deepEqual(await violations(page), []);
-    await page.fill('#lab-rJ-box', '1');
-    assert.deepEqual(await violations(page), []);
-    assert.deepEqual(page.problems, []);
-    await page.close();
-  });
-}
+test('no axe violations: the default view, every preset, a broken rule, the data and the help open', async () => {
+  const page = await openLab(lab);
+  assert.deepEqual(await axeViolations(page), [], 'default');
+  for (const preset of fixtures.presets) {
+    await page.getByRole('button', { name: preset.name, exact: true }).click();
+    assert.deepEqual(await axeViolations(page), [], preset.name);
+  }
+  await page.getByRole('button', { name: 'Show data' }).click();
+  await page.getByText('Keyboard help').click();
+  assert.deepEqual(await axeViolations(page), [], 'data and help open');
+  await page.fill('#lab-rJ-box', '1');
+  assert.deepEqual(await axeViolations(page), [], 'a broken rule');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
 
-test('no axe violations in embed mode, with and without controls', async () => {
-  for (const query of ['?embed=1', '?embed=1&controls=none&presets=none']) {
-    const page = await openLab(lab, query, VIEWPORTS.phone);
-    assert.deepEqual(await violations(page), [], query);
-    assert.deepEqual(page.problems, []);
+test('no axe violations on a phone, in embed mode and in dark mode', async () => {
+  const views = [
+    ['phone', '', { viewport: VIEWPORTS.phone }],
+    ['embed', '?embed=1', { viewport: VIEWPORTS.phone }],
+    ['embed, nothing to click', '?embed=1&controls=none&presets=none', { viewport: VIEWPORTS.phone }],
+    ['dark, broken rules', '?rJ=1&sJ=2&aFrom=3', { colorScheme: 'dark' }],
+  ];
+  for (const [name, path, options] of views) {
+    const page = await openLab(lab, path, options);
+    assert.deepEqual(await axeViolations(page), [], name);
+    assert.deepEqual(page.problems, [], name);
     await page.close();
   }
 });
 
-test('every control is reachable with Tab', async () => {
-  const page = await openLab(lab);
-  await page.evaluate(() => {
-    window.focused = new Set();
-    document.addEventListener('focusin', (event) => window.focused.add(event.target));
+test('dark mode: no axe violations, and the chart takes the palette of the screen and changes with it', async () => {
+  const page = await openLab(lab, '', { colorScheme: 'dark' });
+  await page.screenshot({ path: `${SCREENSHOTS}desktop-dark.png` });
+  await page.getByRole('button', { name: 'Show data' }).click();
+  await page.getByText('Keyboard help').click();
+  assert.deepEqual(await axeViolations(page), []);
+  await page.screenshot({ path: `${SCREENSHOTS}desktop-dark-full.png`, fullPage: true });
+  // The lab's custom properties and the colours each dataset is drawn in.
+  const colours = () => page.evaluate(() => {
+    const style = getComputedStyle(document.querySelector('.accel-lab'));
+    const sets = Object.fromEntries(window.accelLab.chart.data.datasets.map((set) => [set.label, set.borderColor]));
+    return {
+      css: ['--band', '--nominal', '--selected', '--panel'].map((name) => style.getPropertyValue(name).trim()),
+      chart: [sets.a_max, sets['nominal a'], sets['selected a'], sets['band end']],
+    };
   });
-  const stops = await page.$$eval('input, button, summary', (elements) => elements.length);
-  for (let i = 0; i < stops + 2; i++) await page.keyboard.press('Tab');
-  // Native radios are one Tab stop: the checked one. The link field shows
-  // only when the clipboard is unavailable.
-  const missed = await page.evaluate(() => [...document.querySelectorAll('input, button, summary')]
-    .filter((element) => !window.focused.has(element) && !(element.type === 'radio' && !element.checked)
-      && !element.hidden)
-    .map((element) => element.id || element.textContent));
-  assert.deepEqual(missed, []);
+  const dark = await colours();
+  assert.deepEqual(dark.chart, dark.css);
+  assert.equal(dark.css[3], '#18202a');
+  await page.emulateMedia({ colorScheme: 'light' });
+  // The media query's change event comes after emulateMedia returns.
+  await page.waitForFunction(() => window.accelLab.chart.data.datasets[0].borderColor === '#ffffff');
+  const light = await colours();
+  assert.deepEqual(light.chart, light.css);
+  assert.equal(light.css[3], '#ffffff');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('at 200 % zoom and with reduced motion: nothing scrolls sideways, the plot does not stick, nothing moves', async () => {
+  // A 1280x800 window at 200 %: 640x400 CSS pixels.
+  const page = await openLab(lab, '', { viewport: { width: 640, height: 400 }, deviceScaleFactor: 2, reducedMotion: 'reduce' });
+  await page.screenshot({ path: `${SCREENSHOTS}zoom-200.png` });
+  await page.screenshot({ path: `${SCREENSHOTS}zoom-200-full.png`, fullPage: true });
+  assert.deepEqual(await axeViolations(page), []);
+  assert.ok(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth));
+  assert.equal(await page.$eval('.figure', (figure) => getComputedStyle(figure).position), 'static');
+  // Text sticks out of no panel.
+  const outside = await page.$$eval('.panel *', (elements) => elements
+    .filter((element) => !element.closest('.table-scroll, .visually-hidden') && element.getClientRects().length)
+    .filter((element) => element.getBoundingClientRect().right > element.closest('.panel').getBoundingClientRect().right + 0.5)
+    .map((element) => element.className || element.tagName));
+  assert.deepEqual(outside, []);
+  await page.focus('#lab-aDes-slider');
+  await page.keyboard.press('ArrowRight');
+  await page.getByRole('button', { name: 'Show data' }).click();
+  assert.deepEqual(await page.evaluate(() => [document.getAnimations().length, window.accelLab.chart.options.animation]), [0, false]);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+// The point of a grid of stride after (direction 1) or before (-1) value.
+function gridPoint(value, stride, direction) {
+  const k = Math.round(value / stride * 1e6) / 1e6;
+  const index = direction > 0 ? Math.floor(k) + 1 : Math.ceil(k) - 1;
+  return Number((index * stride).toFixed(6));
+}
+
+// One slider from the keyboard: each key's value in the state and the box.
+async function operateSlider(page, key) {
+  const { min, max, step } = await page.$eval(`#lab-${key}-slider`, (slider) => ({
+    min: Number(slider.min), max: Number(slider.max), step: Number(slider.step) * 10,
+  }));
+  const start = (await state(page))[key];
+  const clamp = (x) => Math.min(max, Math.max(min, x));
+  const moves = [
+    ['ArrowRight', clamp(gridPoint(start, step, 1))], ['ArrowLeft', start],
+    ['Shift+ArrowUp', clamp(gridPoint(start, step / 10, 1))], ['Shift+ArrowDown', start],
+    ['PageUp', clamp(gridPoint(start, step * 10, 1))], ['End', max], ['PageDown', clamp(gridPoint(max, step * 10, -1))], ['Home', min],
+  ];
+  for (const [press, expected] of moves) {
+    await page.keyboard.press(press);
+    assert.equal((await state(page))[key], expected, `${key} ${press}`);
+    assert.equal(Number(await page.inputValue(`#lab-${key}-box`)), expected, `${key} box after ${press}`);
+  }
+  return start;
+}
+
+// Tab, then operate whatever has focus, until focus leaves the lab. Returns
+// the stops in order.
+async function keyboardWalk(page) {
+  const stops = [];
+  for (let i = 0; i < 200; i++) {
+    await page.keyboard.press('Tab');
+    const stop = await focused(page);
+    if (stop.tag === 'BODY' || stops.some((s) => s.name === stop.name)) break;
+    stops.push(stop);
+    if (stop.type === 'range') {
+      const key = stop.id.replace(/^lab-|-slider$/g, '');
+      const start = await operateSlider(page, key);
+      // The box is the next stop: type the start back.
+      await page.keyboard.press('Tab');
+      const box = await focused(page);
+      assert.equal(box.id, `lab-${key}-box`);
+      stops.push(box);
+      await page.keyboard.press('ControlOrMeta+A');
+      await page.keyboard.type(String(start));
+      assert.equal((await state(page))[key], start, `${key} typed back`);
+    } else if (stop.type === 'number') {
+      const key = stop.id.replace(/^lab-|-box$/g, '');
+      const start = (await state(page))[key];
+      await page.keyboard.press('ArrowUp');
+      assert.equal((await state(page))[key], start + 0.5, `${key} ArrowUp`);
+      await page.keyboard.press('ArrowDown');
+      assert.equal((await state(page))[key], start, `${key} ArrowDown`);
+    } else if (stop.type === 'radio') {
+      const before = await state(page);
+      await page.keyboard.press('ArrowDown');
+      const next = await focused(page);
+      assert.notEqual(next.name, stop.name);
+      assert.notDeepEqual((await state(page)).sJ, before.sJ);
+      stops.push(next);
+      await page.keyboard.press('ArrowUp');
+      assert.deepEqual(await state(page), before);
+    } else if (stop.dataset.preset) {
+      await page.keyboard.press('Enter');
+      assert.equal(await page.$eval(`[data-preset="${stop.dataset.preset}"]`, (b) => b.getAttribute('aria-pressed')), 'true');
+    } else if (stop.tag === 'SUMMARY') {
+      await page.keyboard.press('Enter');
+      assert.equal(await page.$eval('.keyboard-help', (details) => details.open), true);
+    } else if (stop.text === 'Reset everything') {
+      await page.keyboard.press('Space');
+      const { preset, ...reset } = await state(page);
+      assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, certified: false });
+    } else if (stop.text === 'Copy link') {
+      await page.keyboard.press('Enter');
+      await page.getByText('Link copied.').waitFor();
+    } else if (stop.text.startsWith('Download')) {
+      const [download] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('Enter')]);
+      assert.match(download.suggestedFilename(), /^accel-band_.*\.(png|csv)$/);
+    } else if (stop.text === 'Show data') {
+      await page.keyboard.press('Enter');
+      assert.equal(await page.textContent('[data-part="data-toggle"]'), 'Hide data');
+    } else if (stop.id === 'lab-plot-data') {
+      await page.keyboard.press('PageDown');
+      // The browser may scroll smoothly.
+      await page.waitForFunction(() => document.getElementById('lab-plot-data').scrollTop > 0);
+    } else {
+      assert.fail(`a Tab stop this walk does not know: ${JSON.stringify(stop)}`);
+    }
+  }
+  return stops;
+}
+
+test('the keyboard alone reaches and operates every control, in reading order', async () => {
+  const page = await openLab(lab);
+  await page.context().grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(lab.url).origin });
+  const stops = await keyboardWalk(page);
+  // Every focusable element of the lab, in document order; radios are one stop
+  // (the walk moves to the next with the arrows), the link field shows only
+  // when the clipboard is blocked.
+  const expected = await page.evaluate(`[...document.querySelectorAll('.accel-lab :is(input, button, summary, [tabindex="0"])')]
+    .filter((element) => !element.hidden && !(element.type === 'radio' && !['0', '1'].includes(element.value)))
+    .map(${NAME_OF})`);
+  assert.deepEqual(stops.map((stop) => stop.name), expected);
+  assert.deepEqual((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('on a phone a control taking focus is never hidden under the sticky plot', async () => {
+  const page = await openLab(lab, '', { viewport: VIEWPORTS.phone, colorScheme: 'dark' });
+  await page.screenshot({ path: `${SCREENSHOTS}phone-dark.png` });
+  const hidden = [];
+  for (const direction of ['Tab', 'Shift+Tab']) {
+    for (let i = 0; i < 60; i++) {
+      await page.keyboard.press(direction);
+      const covered = await page.evaluate(() => {
+        const element = document.activeElement;
+        if (element === document.body) return null;
+        const box = element.getBoundingClientRect();
+        const hit = document.elementFromPoint(box.left + box.width / 2, box.top + Math.min(box.height / 2, 8));
+        return hit && (element.contains(hit) || hit.contains(element)) ? '' : element.id || element.textContent.trim();
+      });
+      if (covered === null) break;
+      if (covered) hidden.push(`${direction}: ${covered}`);
+    }
+  }
+  assert.deepEqual(hidden, []);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('a slider says its value in words and units, and reaches every value from the keyboard', async () => {
+  const page = await openLab(lab);
+  const spoken = (key) => page.getAttribute(`#lab-${key}-slider`, 'aria-valuetext');
+  assert.equal(await spoken('aDes'), 'requested acceleration 1.00 radians per second squared');
+  assert.equal(await spoken('jHat'), 'nominal inertia 1.00 kilogram square metres');
+  assert.equal(await spoken('sD'), 'disturbance position minus 0.50');
+  await page.fill('#lab-rJ-box', '0.123456');
+  assert.equal(await spoken('rJ'), 'inertia half-width 0.123456 kilogram square metres');
+  // From a typed value each key goes to the next point of its grid.
+  await page.focus('#lab-rJ-slider');
+  for (const [press, value] of [['Shift+ArrowRight', 0.124], ['ArrowRight', 0.13], ['Shift+ArrowLeft', 0.129], ['PageUp', 0.2]]) {
+    await page.keyboard.press(press);
+    assert.equal((await state(page)).rJ, value, press);
+  }
+  await page.focus('#lab-v-slider');
+  await page.keyboard.press('Home');
+  assert.equal(await spoken('v'), 'joint velocity minus 3.00 radians per second');
+  assert.deepEqual((await readouts(page)).acceleration.value, exactBounds({ ...defaults, rJ: 0.2, v: -3 }).acceleration);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('the live region says what changed in the result once the input pauses', async () => {
+  const page = await openLab(lab);
+  const live = page.locator('[data-part="announcer"]');
+  assert.equal(await live.getAttribute('role'), 'status');
+  assert.equal(await live.textContent(), '');
+  const say = (x) => (x < 0 ? `minus ${(-x).toFixed(3)}` : x.toFixed(3));
+  const unit = 'radians per second squared';
+
+  // Three quick steps: one announcement, for where they ended.
+  await page.focus('#lab-aDes-slider');
+  for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowLeft');
+  assert.equal(await live.textContent(), '');
+  const params = { ...defaults, aDes: 0.85 };
+  const b = core.bounds(params);
+  const a = core.actual(params, core.selectedModel(params, fixtures.positions.interior));
+  await page.waitForFunction(() => document.querySelector('[data-part="announcer"]').textContent !== '');
+  assert.equal(await live.textContent(), `Acceleration range now ${say(b.acceleration[0])} to ${say(b.acceleration[1])} ${unit}, `
+    + `worst error ${say(b.worstError)}; selected model now ${say(a.acceleration)} ${unit}.`);
+
+  // An input that breaks a rule, then only the selected model changing.
+  const next = async (action) => {
+    const before = await live.textContent();
+    await action();
+    await page.waitForFunction((text) => document.querySelector('[data-part="announcer"]').textContent !== text, before);
+    return live.textContent();
+  };
+  assert.equal(await next(() => page.fill('#lab-rJ-box', '1')), 'Acceleration range now none, while an input breaks a rule.');
+  await next(() => page.fill('#lab-rJ-box', '0.2'));
+  const upper = core.actual(params, core.selectedModel(params, fixtures.positions.upper));
+  assert.equal(await next(() => page.getByRole('radio', { name: 'Upper-parameter example' }).check()),
+    `Selected model now ${say(upper.acceleration)} ${unit}.`);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('the chart is an image with a current description, and its data is a table, shown on request', async () => {
+  const page = await openLab(lab, '?preset=negative-acceleration');
+  const canvas = page.getByRole('img', { name: 'Plot of the acceleration band over the requested acceleration' });
+  const description = await canvas.evaluate((element) => element.getAttribute('aria-describedby').split(' ')
+    .map((id) => document.getElementById(id).textContent).join(' '));
+  const params = { ...defaults, aDes: -1 };
+  const sweep = core.sweep(params, { from: -2, to: 2, points: 201 });
+  const last = sweep.aDes.length - 1;
+  for (const part of ['At a_des = -1.000000 rad/s² the band is [-1.625000, -0.583333] rad/s²',
+    `from [${sweep.lo[0].toFixed(6)}, ${sweep.hi[0].toFixed(6)}] rad/s² at a_des = -2.000000 rad/s²`,
+    `to [${sweep.lo[last].toFixed(6)}, ${sweep.hi[last].toFixed(6)}] rad/s² at a_des = 2.000000 rad/s²`,
+    'nominal line (dashed)', 'selected model (diamonds)']) {
+    assert.ok(description.includes(part), `description has ${part}: ${description}`);
+  }
+
+  // The table is there for assistive technology before it is shown.
+  const table = page.getByRole('table', { name: /The plotted values/ });
+  const region = page.locator('#lab-plot-data');
+  assert.equal(await canvas.getAttribute('aria-details'), 'lab-plot-data');
+  const shown = async () => (await region.boundingBox()).width > 100;
+  assert.equal(await shown(), false);
+  const rows = await table.locator('tbody tr').evaluateAll((trs) => trs.map((tr) => [...tr.cells].map((td) => td.textContent)));
+  assert.equal(rows.length, sweep.aDes.length);
+  assert.deepEqual(rows[0], [sweep.aDes[0], sweep.lo[0], sweep.hi[0]].map((x) => x.toFixed(6)).concat(rows[0][3]));
+  assert.equal(await region.getAttribute('tabindex'), null);
+
+  await page.getByRole('button', { name: 'Show data' }).click();
+  assert.equal(await shown(), true);
+  assert.equal(await region.getAttribute('tabindex'), '0');
+  await page.getByRole('button', { name: 'Hide data' }).click();
+  assert.equal(await shown(), false);
+  assert.equal(await region.getAttribute('tabindex'), null);
   assert.deepEqual(page.problems, []);
   await page.close();
 });

@@ -4,52 +4,8 @@
 // chosen controls and presets, fits 320 px and 720x480, and scrolls nothing
 // sideways.
 import assert from 'node:assert/strict';
-import { createServer } from 'node:http';
 import { after, before, test } from 'node:test';
-import { SCREENSHOTS, exactBounds, fixtures, readouts, startLab, watchedPage } from './harness.mjs';
-
-// The host's script: the README's snippet, plus a record of what arrived.
-const HOST_JS = `
-const params = new URLSearchParams(location.search);
-const frame = document.createElement('iframe');
-frame.src = params.get('src');
-frame.title = 'Acceleration band lab';
-frame.allow = 'clipboard-write';
-frame.style.width = params.get('width') + 'px';
-frame.style.height = params.get('height') + 'px';
-document.body.append(frame);
-window.heights = [];
-addEventListener('message', (event) => {
-  const message = event.data;
-  if (event.source !== frame.contentWindow) return;
-  if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) return;
-  window.heights.push({ message, origin: event.origin });
-  if (params.has('fit')) frame.style.height = message.height + 'px';
-});
-`;
-const HOST_CSS = 'body { margin: 16px; background: #e5e7eb; } iframe { display: block; border: 1px solid #9ca3af; }';
-
-// A second origin (another port) serving the host page.
-function startHost(labOrigin) {
-  const files = {
-    '/host.html': ['text/html', '<!doctype html><html lang="en"><head><title>Host</title><link rel="stylesheet" href="host.css">'
-      + '<script type="module" src="host.js"></script></head><body><h1>A lecture page</h1></body></html>'],
-    '/host.js': ['text/javascript', HOST_JS],
-    '/host.css': ['text/css', HOST_CSS],
-  };
-  const server = createServer((request, response) => {
-    const [type, body] = files[new URL(request.url, 'http://host').pathname] ?? [];
-    response.writeHead(body ? 200 : 204, {
-      'Content-Type': type ?? 'text/plain',
-      'Content-Security-Policy': `default-src 'self'; frame-src ${labOrigin}`,
-    });
-    response.end(body);
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve({
-    url: `http://127.0.0.1:${server.address().port}/`,
-    close: () => new Promise((done) => server.close(done)),
-  })));
-}
+import { SCREENSHOTS, exactBounds, fixtures, openEmbed, readouts, startHost, startLab } from './harness.mjs';
 
 let lab;
 let host;
@@ -61,17 +17,6 @@ after(async () => {
   await lab?.close();
   await host?.close();
 });
-
-// Opens the host with one frame of the lab at query, width x height.
-async function openEmbed(query, { width, height, fit = false }) {
-  const own = (url) => url.startsWith(lab.url) || url.startsWith(host.url);
-  const page = await watchedPage(lab.browser, own, { viewport: { width: width + 48, height: 1000 } });
-  const search = new URLSearchParams({ src: `${lab.url}${query}`, width, height, ...(fit ? { fit: '' } : {}) });
-  await page.goto(`${host.url}host.html?${search}`);
-  const frame = await (await page.waitForSelector('iframe')).contentFrame();
-  await frame.waitForSelector('body[data-ready="true"]', { timeout: 10_000 });
-  return { page, frame };
-}
 
 // Once the host has sized the frame to the last height it was sent.
 async function settledHeight(page) {
@@ -95,7 +40,7 @@ const overflow = (frame) => frame.evaluate(() => ({
 }));
 
 test('720x480 with two controls: the chosen parts, the height message, the frame sized to fit', async () => {
-  const { page, frame } = await openEmbed('?embed=1&controls=aDes,rJ&presets=none', { width: 720, height: 480 });
+  const { page, frame } = await openEmbed(lab, host, '?embed=1&controls=aDes,rJ&presets=none', { width: 720, height: 480 });
   await page.screenshot({ path: `${SCREENSHOTS}embed-720x480.png` });
   assert.deepEqual(await frame.$$eval('.control', (controls) => controls.map((c) => c.dataset.key)), ['rJ', 'aDes']);
   for (const absent of ['.presets', '.lesson', '.actions', '.reset', '.position-list']) {
@@ -125,19 +70,21 @@ test('720x480 with two controls: the chosen parts, the height message, the frame
 });
 
 test('320 px wide with every control: no sideways scroll, and it grows with its content', async () => {
-  const { page, frame } = await openEmbed('?embed=1', { width: 320, height: 480, fit: true });
+  const { page, frame } = await openEmbed(lab, host, '?embed=1', { width: 320, height: 480, fit: true });
   const first = await settledHeight(page);
   assert.deepEqual(await overflow(frame), { x: 0, y: 0 });
   // Every control, and nothing wider than the frame.
   assert.equal(await frame.locator('.control').count(), 12);
+  // (The data table for screen readers is laid out out of sight.)
   const wide = await frame.$$eval('.accel-lab *', (elements) => elements
+    .filter((element) => !element.closest('.visually-hidden'))
     .filter((element) => element.getBoundingClientRect().right > window.innerWidth + 0.5)
     .map((element) => element.className || element.tagName));
   assert.deepEqual(wide, []);
   assert.deepEqual(await outOfPanels(frame), []);
   await page.screenshot({ path: `${SCREENSHOTS}embed-320.png`, fullPage: true });
 
-  await frame.click('summary');
+  await frame.getByRole('button', { name: 'Show data' }).click();
   await page.waitForFunction((h) => window.heights.at(-1).message.height > h, first.message.height);
   await settledHeight(page);
   assert.deepEqual(await overflow(frame), { x: 0, y: 0 });
@@ -146,7 +93,7 @@ test('320 px wide with every control: no sideways scroll, and it grows with its 
 });
 
 test('a preset list and the actions in an embed; the copied link keeps the embed', async () => {
-  const { page, frame } = await openEmbed('?embed=1&controls=aDes,actions&presets=negative-acceleration,zero-acceleration-command',
+  const { page, frame } = await openEmbed(lab, host, '?embed=1&controls=aDes,actions&presets=negative-acceleration,zero-acceleration-command',
     { width: 640, height: 480 });
   await frame.click('[data-preset="zero-acceleration-command"]');
   const zero = fixtures.presets.find((p) => p.name === 'Zero acceleration command');

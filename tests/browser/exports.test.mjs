@@ -45,11 +45,11 @@ test('the CSV holds the sweep on screen, double for double, with the case in its
   await page.close();
 });
 
-test('the PNG is the figure on white, 1920x1200, with the band in it', async () => {
-  const page = await openLab(lab);
+for (const colorScheme of ['light', 'dark']) test(`the PNG is the figure on white, 1920x1200, with the band in it (${colorScheme} screen)`, async () => {
+  const page = await openLab(lab, '', { colorScheme });
   const { name, path } = await download(page, 'Download PNG');
   assert.equal(name, 'accel-band_default-example.png');
-  await copyFile(path, `${SCREENSHOTS}export-figure.png`);
+  await copyFile(path, `${SCREENSHOTS}export-figure-${colorScheme}.png`);
   const png = await readFile(path);
   assert.deepEqual([...png.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10]);
   assert.deepEqual([png.readUInt32BE(16), png.readUInt32BE(20)], [1920, 1200]);
@@ -86,9 +86,9 @@ test('no band, no download', async () => {
   await page.close();
 });
 
-test('printing keeps the chart and the readouts, on the paper\'s width', async () => {
-  // About A4's printable width at 96 dpi.
-  const page = await openLab(lab, '', { width: 720, height: 1000 });
+test('printing keeps the chart and the readouts, on the paper\'s width, in the light palette', async () => {
+  // About A4's printable width at 96 dpi; a reader in dark mode.
+  const page = await openLab(lab, '', { viewport: { width: 720, height: 1000 }, colorScheme: 'dark' });
   await page.emulateMedia({ media: 'print' });
   const shown = await page.evaluate(() => Object.fromEntries(
     ['.presets', '.controls', '.actions', '.lesson', '.plot-data', '.lede', '.figure', '.readouts', 'canvas', '.plot-caption']
@@ -100,13 +100,17 @@ test('printing keeps the chart and the readouts, on the paper\'s width', async (
   });
   const canvas = await page.$eval('canvas', (element) => element.getBoundingClientRect().right);
   assert.ok(canvas <= 720, `canvas ends at ${canvas}`);
+  await page.screenshot({ path: `${SCREENSHOTS}print.png`, fullPage: true });
   // Drawn at three times the pixel density while printing, then back.
   const density = () => page.$eval('canvas', (element) => element.width / element.getBoundingClientRect().width);
+  const bandColour = () => page.evaluate(() => window.accelLab.chart.data.datasets.find((set) => set.label === 'a_max').borderColor);
   await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
   assert.ok(Math.abs(await density() - 3) < 0.01, `print density ${await density()}`);
+  assert.equal(await bandColour(), '#2563eb');
+  await page.emulateMedia({ media: 'screen' });
   await page.evaluate(() => dispatchEvent(new Event('afterprint')));
   assert.ok(Math.abs(await density() - 1) < 0.01, `screen density ${await density()}`);
-  await page.screenshot({ path: `${SCREENSHOTS}print.png`, fullPage: true });
+  assert.equal(await bandColour(), '#6ea8ff');
   assert.deepEqual(page.problems, []);
   await page.close();
 });

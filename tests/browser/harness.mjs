@@ -1,7 +1,9 @@
 // Shared by the browser tests: the project's own server on a free port,
 // Debian's Chromium through playwright-core, pages that record every console
 // error and every request to another origin, and the readouts as data.
-import { mkdir } from 'node:fs/promises';
+import { mkdir, readFile } from 'node:fs/promises';
+import { createServer } from 'node:http';
+import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { loadCore } from '../../web/api/index.mjs';
@@ -20,12 +22,13 @@ export const UNITS = { torque: 'N·m', inertia: 'kg·m²', damping: 'N·m·s/rad
 // The same core the page runs, for exact comparisons.
 export const core = await loadCore();
 
-export async function startLab() {
+// args: more Chromium flags (the fuzz test's memory measurement).
+export async function startLab({ args = [] } = {}) {
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--no-first-run'],
+      '--disable-component-update', '--no-first-run', ...args],
   });
   return {
     url: server.url,
@@ -37,14 +40,72 @@ export async function startLab() {
   };
 }
 
+// The host's script: the README's snippet, plus a record of what arrived.
+const HOST_JS = `
+const params = new URLSearchParams(location.search);
+const frame = document.createElement('iframe');
+frame.src = params.get('src');
+frame.title = 'Acceleration band lab';
+frame.allow = 'clipboard-write';
+frame.style.width = params.get('width') + 'px';
+frame.style.height = params.get('height') + 'px';
+document.body.append(frame);
+window.heights = [];
+addEventListener('message', (event) => {
+  const message = event.data;
+  if (event.source !== frame.contentWindow) return;
+  if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) return;
+  window.heights.push({ message, origin: event.origin });
+  if (params.has('fit')) frame.style.height = message.height + 'px';
+});
+`;
+const HOST_CSS = 'body { margin: 16px; background: #e5e7eb; } iframe { display: block; border: 1px solid #9ca3af; }';
+
+// A second origin (another port) serving a course page that embeds the lab:
+// host.html?src=<the lab's address>&width=&height=[&fit].
+export function startHost(labOrigin) {
+  const files = {
+    '/host.html': ['text/html', '<!doctype html><html lang="en"><head><title>Host</title><link rel="stylesheet" href="host.css">'
+      + '<script type="module" src="host.js"></script></head><body><h1>A lecture page</h1></body></html>'],
+    '/host.js': ['text/javascript', HOST_JS],
+    '/host.css': ['text/css', HOST_CSS],
+  };
+  const server = createServer((request, response) => {
+    const [type, body] = files[new URL(request.url, 'http://host').pathname] ?? [];
+    response.writeHead(body ? 200 : 204, {
+      'Content-Type': type ?? 'text/plain',
+      'Content-Security-Policy': `default-src 'self'; frame-src ${labOrigin}`,
+    });
+    response.end(body);
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve({
+    url: `http://127.0.0.1:${server.address().port}/`,
+    close: () => new Promise((done) => server.close(done)),
+  })));
+}
+
+// Opens the host with one frame of the lab at query, width x height; the
+// page's problems include the frame's.
+export async function openEmbed(lab, host, query, { width, height, fit = false, initScript }) {
+  const own = (url) => url.startsWith(lab.url) || url.startsWith(host.url);
+  const page = await watchedPage(lab.browser, own, { viewport: { width: width + 48, height: 1000 }, initScript });
+  const search = new URLSearchParams({ src: `${lab.url}${query}`, width, height, ...(fit ? { fit: '' } : {}) });
+  await page.goto(`${host.url}host.html?${search}`);
+  const frame = await (await page.waitForSelector('iframe')).contentFrame();
+  await frame.waitForSelector('body[data-ready="true"]', { timeout: 10_000 });
+  return { page, frame };
+}
+
 // Screenshots for a person to look at (not committed).
 export const SCREENSHOTS = fileURLToPath(new URL('../../build/screenshots/', import.meta.url));
 await mkdir(SCREENSHOTS, { recursive: true });
 
 // A new page whose problems list collects console errors (CSP violations
 // among them), uncaught exceptions and every request isOwn refuses.
-export async function watchedPage(browser, isOwn, options = {}) {
+// initScript runs in every frame before the page's own scripts.
+export async function watchedPage(browser, isOwn, { initScript, ...options } = {}) {
   const page = await browser.newPage({ viewport: VIEWPORTS.desktop, ...options });
+  if (initScript) await page.addInitScript(initScript);
   page.problems = [];
   page.on('console', (message) => {
     if (message.type() === 'error') page.problems.push(`console: ${message.text()}`);
@@ -56,10 +117,21 @@ export async function watchedPage(browser, isOwn, options = {}) {
   return page;
 }
 
+// An init script recording every securitypolicyviolation in each frame, from
+// before the page's first script; cspViolations(frame) reads them.
+export function recordViolations() {
+  window.cspViolations = [];
+  document.addEventListener('securitypolicyviolation', (event) => {
+    window.cspViolations.push(`${event.violatedDirective} blocked ${event.blockedURI || 'inline'}`);
+  });
+}
+export const cspViolations = (frame) => frame.evaluate(() => window.cspViolations);
+
 // Opens path (a query, or a page of the site and its query: 'demo.html') and
-// waits until it has drawn.
-export async function openLab(lab, path = '', viewport = VIEWPORTS.desktop) {
-  const page = await watchedPage(lab.browser, (url) => url.startsWith(lab.url), { viewport });
+// waits until it has drawn. options: Playwright's page options (viewport,
+// colorScheme, ...) and initScript.
+export async function openLab(lab, path = '', options = {}) {
+  const page = await watchedPage(lab.browser, (url) => url.startsWith(lab.url), options);
   await page.goto(`${lab.url}${path}`);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 10_000 });
   return page;
@@ -114,4 +186,15 @@ export function exactBounds(params) {
     acceleration: b.acceleration.join(','),
     'worst-error': String(b.worstError),
   };
+}
+
+const axeSource = await readFile(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+
+// axe-core's WCAG 2 A/AA and best-practice rules on the page as it is now,
+// one line per violation naming its elements. Run through the DevTools
+// protocol, so the page's Content-Security-Policy stays as served.
+export async function axeViolations(page) {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(axeSource);
+  const result = await page.evaluate(() => window.axe.run(document, { runOnly: ['wcag2a', 'wcag2aa', 'best-practice'] }));
+  return result.violations.map((v) => `${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`);
 }

@@ -48,7 +48,8 @@ test('typing a precise value in a number box moves the slider, the readouts and 
   const page = await openLab(lab);
   const before = await datasets(page);
   await page.fill('#lab-rJ-box', '0.123456');
-  assert.equal(await page.inputValue('#lab-rJ-slider'), '0.12');
+  // The thumb sits on the slider's fine grid (a tenth of a step).
+  assert.equal(await page.inputValue('#lab-rJ-slider'), '0.123');
   assert.deepEqual(await shownBounds(page), exactBounds({ ...defaults, rJ: 0.123456 }));
   const after = await datasets(page);
   assert.notDeepEqual(after.a_max, before.a_max);
@@ -69,7 +70,7 @@ test('the keyboard steps a slider and the reset restores the default example', a
   await page.focus('#lab-v-slider');
   await page.keyboard.press('ArrowLeft');
   assert.equal(await page.inputValue('#lab-v-box'), '0.95');
-  assert.equal(await page.getAttribute('#lab-v-slider', 'aria-valuetext'), '0.95 radians per second');
+  assert.equal(await page.getAttribute('#lab-v-slider', 'aria-valuetext'), 'joint velocity 0.95 radians per second');
   assert.deepEqual(await shownBounds(page), exactBounds({ ...defaults, v: 0.95 }));
   await page.getByRole('button', { name: 'Reset everything' }).click();
   assert.deepEqual(await shownBounds(page), exactBounds(defaults));

@@ -2,13 +2,10 @@
 // readouts, radio groups), the handle's getState/setState/on/destroy do what
 // the README says, and a bad option is a TypeError, not a broken page.
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
-import { createRequire } from 'node:module';
 import { after, before, test } from 'node:test';
-import { SCREENSHOTS, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import { SCREENSHOTS, axeViolations, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
 
 const defaults = fixtures.defaults;
-const axeSource = await readFile(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 let lab;
 before(async () => { lab = await startLab(); });
@@ -27,7 +24,7 @@ function idProblems(page) {
     const problems = [];
     const ids = [...document.querySelectorAll('[id]')].map((element) => element.id);
     ids.filter((id, i) => ids.indexOf(id) !== i).forEach((id) => problems.push(`duplicate id ${id}`));
-    for (const name of ['for', 'aria-labelledby', 'aria-describedby', 'aria-controls']) {
+    for (const name of ['for', 'aria-labelledby', 'aria-describedby', 'aria-controls', 'aria-details']) {
       for (const element of document.querySelectorAll(`.accel-lab [${name}]`)) {
         for (const id of element.getAttribute(name).split(/\s+/)) {
           const target = document.getElementById(id);
@@ -68,9 +65,7 @@ test('the demo: two labs, their own ids, readouts and inputs; "Same box" goes th
 
 test('the demo has no axe violations', async () => {
   const page = await openDemo();
-  await page.evaluate(axeSource);
-  const result = await page.evaluate(() => window.axe.run(document, { runOnly: ['wcag2a', 'wcag2aa', 'best-practice'] }));
-  assert.deepEqual(result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`), []);
+  assert.deepEqual(await axeViolations(page), []);
   await page.close();
 });
 

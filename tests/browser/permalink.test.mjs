@@ -83,7 +83,7 @@ test('the certified switch and the view stay in the link', async () => {
   const page = await openLab(lab, '?certified=1&controls=aDes,rJ&presets=zero-acceleration-command,negative-acceleration');
   assert.equal((await page.evaluate(() => window.accelLab.getState())).certified, true);
   // Until the core's certified bounds reach the page, it says what it shows.
-  assert.match(await page.textContent('.figure [role="status"]'), /certified bounds.*cannot compute yet/);
+  assert.match(await page.textContent('[data-part="mode-note"]'), /certified bounds.*cannot compute yet/);
   assert.deepEqual(await page.$$eval('.control', (controls) => controls.map((c) => c.dataset.key)), ['rJ', 'aDes']);
   assert.deepEqual(await page.$$eval('[data-preset]', (buttons) => buttons.map((b) => b.dataset.preset)),
     ['negative-acceleration', 'zero-acceleration-command']);

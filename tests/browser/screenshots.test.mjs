@@ -1,6 +1,7 @@
 // Screenshots of the default view and of each preset, at a laptop's and a
 // phone's size, into build/screenshots/ (not committed) for a person to look
-// at: the band shaded, the lines distinguishable, the text legible.
+// at: the band shaded, the lines distinguishable, the text legible. (Dark
+// mode and 200 % zoom: accessibility.test.mjs.)
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import { SCREENSHOTS as outDir, VIEWPORTS, fixtures, openLab, startLab } from './harness.mjs';
@@ -13,7 +14,7 @@ after(async () => { await lab?.close(); });
 
 for (const [size, viewport] of Object.entries(VIEWPORTS)) {
   test(`screenshots at ${size} ${viewport.width}x${viewport.height}`, async () => {
-    const page = await openLab(lab, '', viewport);
+    const page = await openLab(lab, '', { viewport });
     await page.screenshot({ path: `${outDir}${size}-default.png` });
     await page.screenshot({ path: `${outDir}${size}-default-full.png`, fullPage: true });
     for (const preset of fixtures.presets) {
@@ -30,3 +31,4 @@ for (const [size, viewport] of Object.entries(VIEWPORTS)) {
     await page.close();
   });
 }
+

@@ -1,20 +1,23 @@
 // The project's static server: the types the browser needs (application/wasm
 // for streaming compilation), the security headers, 404s and no way out of
-// build/site.
+// its folder (.., encoded separators, dotfiles, a symbolic link leading out).
 import assert from 'node:assert/strict';
+import { mkdir, mkdtemp, rm, symlink, writeFile } from 'node:fs/promises';
 import { request } from 'node:http';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { startServer } from '../../scripts/serve.mjs';
+import { CONTENT_SECURITY_POLICY, startServer } from '../../scripts/serve.mjs';
 
 let server;
 before(async () => { server = await startServer({ port: 0 }); });
 after(async () => { await server?.close(); });
 
 // A raw request, so that paths reach the server exactly as written.
-function get(path) {
-  const { hostname, port } = new URL(server.url);
+function get(path, { method = 'GET', to = server } = {}) {
+  const { hostname, port } = new URL(to.url);
   return new Promise((resolve, reject) => {
-    request({ hostname, port, path, method: 'GET' }, (response) => {
+    request({ hostname, port, path, method }, (response) => {
       let body = '';
       response.on('data', (chunk) => { body += chunk; });
       response.on('end', () => resolve({ status: response.statusCode, headers: response.headers, body }));
@@ -32,8 +35,17 @@ test('serves the page, the bundle and the core with their types', async () => {
     const response = await get(path);
     assert.equal(response.status, 200, path);
     assert.ok(response.headers['content-type'].startsWith(type), `${path}: ${response.headers['content-type']}`);
-    assert.match(response.headers['content-security-policy'], /script-src 'self' 'wasm-unsafe-eval'/);
+    assert.equal(response.headers['content-security-policy'], CONTENT_SECURITY_POLICY, path);
+    assert.equal(response.headers['x-content-type-options'], 'nosniff', path);
   }
+});
+
+test('answers GET and HEAD only, and refuses an oversized request', async () => {
+  const head = await get('/', { method: 'HEAD' });
+  assert.equal(head.status, 200);
+  assert.equal(head.body, '');
+  for (const method of ['POST', 'PUT', 'DELETE', 'OPTIONS']) assert.equal((await get('/', { method })).status, 405, method);
+  assert.equal((await get(`/?q=${'x'.repeat(20_000)}`)).status, 431);
 });
 
 test('lets other pages frame the lab, for embed mode', async () => {
@@ -52,9 +64,38 @@ test('answers 404 for a missing file', async () => {
 
 test('never serves a file outside build/site', async () => {
   for (const path of ['/../../package.json', '/..%2f..%2fpackage.json', '/%2e%2e/%2e%2e/package.json',
-    '/..\\..\\package.json', '/%00']) {
+    '/..\\..\\package.json', '/%00', '/%2e%2e%5c%2e%2e%5cpackage.json', '//../../package.json',
+    'http://127.0.0.1/../../package.json', '/%252e%252e/package.json', '/%E0%A4%A']) {
     const response = await get(path);
     assert.ok([403, 404].includes(response.status), `${path}: ${response.status}`);
     assert.ok(!response.body.includes('"name"'), path);
+  }
+});
+
+test('serves no dotfile and follows no symbolic link out of its folder', async () => {
+  const root = await mkdtemp(join(tmpdir(), 'accel-serve-'));
+  const outside = await mkdtemp(join(tmpdir(), 'accel-outside-'));
+  try {
+    await writeFile(join(outside, 'secret.txt'), 'secret');
+    await writeFile(join(root, 'index.html'), '<!doctype html><title>ok</title>');
+    await writeFile(join(root, '.env'), 'TOKEN=secret');
+    await mkdir(join(root, '.git'));
+    await writeFile(join(root, '.git', 'config'), 'secret');
+    await symlink(join(outside, 'secret.txt'), join(root, 'link.txt'));
+    await symlink(outside, join(root, 'linked-folder'));
+    const own = await startServer({ port: 0, root });
+    try {
+      assert.equal((await get('/', { to: own })).status, 200);
+      for (const path of ['/.env', '/.git/config', '/%2eenv', '/link.txt', '/linked-folder/secret.txt']) {
+        const response = await get(path, { to: own });
+        assert.ok([403, 404].includes(response.status), `${path}: ${response.status}`);
+        assert.ok(!response.body.includes('secret'), path);
+      }
+    } finally {
+      await own.close();
+    }
+  } finally {
+    await rm(root, { recursive: true, force: true });
+    await rm(outside, { recursive: true, force: true });
   }
 });

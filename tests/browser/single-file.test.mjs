@@ -10,7 +10,8 @@ import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { pathToFileURL } from 'node:url';
 import {
-  UNITS, assertBandPainted, bandPixels, core, datasets, exactBounds, fixtures, readouts, startLab, watchedPage,
+  UNITS, assertBandPainted, bandPixels, core, cspViolations, datasets, exactBounds, fixtures, readouts, recordViolations, startLab,
+  watchedPage,
 } from './harness.mjs';
 
 const built = new URL('../../build/dist/accel-lab.html', import.meta.url);
@@ -32,7 +33,8 @@ after(async () => {
 
 async function openFile(query = '') {
   // Only the file itself; data: is the inlined icon.
-  const page = await watchedPage(lab.browser, (url) => url.startsWith(fileUrl) || url.startsWith('data:'));
+  const page = await watchedPage(lab.browser, (url) => url.startsWith(fileUrl) || url.startsWith('data:'),
+    { initScript: recordViolations });
   await page.goto(`${fileUrl}${query}`);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 10_000 });
   return page;
@@ -49,6 +51,7 @@ test('opened from disk it draws the band and gives the seed\'s readouts', async 
   const sweep = core.sweep(fixtures.defaults, { from: -2, to: 2, points: 201 });
   assert.deepEqual((await datasets(page)).a_max, Array.from(sweep.aDes, (x, i) => [x, sweep.hi[i]]));
   assertBandPainted(assert, await bandPixels(page));
+  assert.deepEqual(await cspViolations(page), []);
   assert.deepEqual(page.problems, []);
   await page.close();
 });

@@ -16,7 +16,7 @@ import { UNIT_TEXT } from './quantities.js';
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title, SubTitle);
 
 // Chart.js draws dataset 0 last, i.e. on top: the marker, then the dashed
-// nominal line over the orange one (they coincide when the box collapses).
+// nominal line over the selected one (they coincide when the box collapses).
 const MARKER = 0;
 const NOMINAL = 1;
 const SELECTED = 2;
@@ -64,40 +64,74 @@ function niceLimits(arrays) {
   return { min: Math.floor((lo - pad) / step) * step, max: Math.ceil((hi + pad) / step) * step };
 }
 
-// The chart's colours are the lab's CSS custom properties.
+// The chart's colours are the lab's CSS custom properties, so the plot
+// follows the page's light or dark palette.
 export function paletteOf(element) {
   const style = getComputedStyle(element);
   const read = (name) => style.getPropertyValue(name).trim();
   return {
     band: read('--band'), bandFill: read('--band-fill'), nominal: read('--nominal'), selected: read('--selected'),
-    marker: read('--marker'), text: read('--text'), grid: read('--grid'), axis: read('--axis'), font: style.fontFamily,
+    marker: read('--marker'), panel: read('--panel'), text: read('--text'), grid: read('--grid'), axis: read('--axis'),
+    font: style.fontFamily,
   };
 }
 
-// label names a dataset's values, in tooltips and for tests reading the chart.
-function datasets(c) {
+// The light palette whatever the screen's: for paper (printing, the PNG).
+// A .paper element keeps the light values (lab.css).
+function paperPalette(holder) {
+  const paper = document.createElement('div');
+  paper.className = 'paper';
+  holder.append(paper);
+  const palette = paletteOf(paper);
+  paper.remove();
+  return palette;
+}
+
+// About ten diamonds along the selected line, whatever the sweep's length,
+// so it differs from the nominal line by more than its colour.
+const SELECTED_MARKS = 10;
+const selectedMark = (size) => (context) => {
+  const every = Math.max(1, Math.round(context.dataset.data.length / SELECTED_MARKS));
+  return context.dataIndex % every === Math.floor(every / 2) ? size : 0;
+};
+
+// Three looks a reader tells apart without colour: the band a filled area
+// between solid edges, the nominal line dashed, the selected line solid with
+// diamonds; the band ends at the request are circles. label names a dataset's
+// values, in tooltips and for tests reading the chart.
+function datasets() {
   const line = { pointRadius: 0, pointHoverRadius: 0, fill: false, data: [] };
   return [
-    { ...line, label: 'band end', showLine: false, pointRadius: 5, pointHoverRadius: 6,
-      backgroundColor: c.marker, borderColor: '#ffffff', borderWidth: 1.5 },
-    { ...line, label: 'nominal a', borderColor: c.nominal, backgroundColor: c.nominal, borderWidth: 1.75, borderDash: [7, 5] },
-    { ...line, label: 'selected a', borderColor: c.selected, backgroundColor: c.selected, borderWidth: 3 },
-    { ...line, label: 'a_max', borderColor: c.band, backgroundColor: c.bandFill, borderWidth: 1.5, fill: '+1' },
-    { ...line, label: 'a_min', borderColor: c.band, backgroundColor: c.bandFill, borderWidth: 1.5 },
+    { ...line, label: 'band end', showLine: false, pointRadius: 5, pointHoverRadius: 6, borderWidth: 1.5 },
+    { ...line, label: 'nominal a', borderWidth: 1.75, borderDash: [7, 5] },
+    { ...line, label: 'selected a', borderWidth: 3, pointStyle: 'rectRot', pointRadius: selectedMark(4.5),
+      pointHoverRadius: selectedMark(5.5), pointBorderWidth: 1 },
+    { ...line, label: 'a_max', borderWidth: 1.5, fill: '+1' },
+    { ...line, label: 'a_min', borderWidth: 1.5 },
   ];
 }
 
-function axis(title, c) {
-  return {
-    type: 'linear',
-    title: { display: true, text: title, color: c.text, font: { size: 13 } },
-    ticks: { color: c.text },
-    // The zero line matters here: the lesson asks about the sign of a.
-    grid: { color: (context) => (context.tick?.value === 0 ? c.axis : c.grid) },
-  };
+function axis(title) {
+  return { type: 'linear', title: { display: true, text: title, font: { size: 13 } }, ticks: {}, grid: {} };
 }
 
-function options(c, { plugins, ...extra }) {
+// Colours a chart, or the config it is built from (both hold data and options).
+function paint({ data, options }, c) {
+  const sets = data.datasets;
+  Object.assign(sets[MARKER], { backgroundColor: c.marker, borderColor: c.panel });
+  Object.assign(sets[NOMINAL], { borderColor: c.nominal, backgroundColor: c.nominal });
+  Object.assign(sets[SELECTED], { borderColor: c.selected, backgroundColor: c.selected, pointBorderColor: c.panel });
+  for (const band of [sets[BAND_MAX], sets[BAND_MIN]]) Object.assign(band, { borderColor: c.band, backgroundColor: c.bandFill });
+  for (const scale of [options.scales.x, options.scales.y]) {
+    scale.title.color = c.text;
+    scale.ticks.color = c.text;
+    // The zero line matters here: the lesson asks about the sign of a.
+    scale.grid.color = (context) => (context.tick?.value === 0 ? c.axis : c.grid);
+  }
+  options.plugins.requestLine.color = c.marker;
+}
+
+function options({ plugins, ...extra }) {
   return {
     animation: false,
     parsing: false,
@@ -105,8 +139,8 @@ function options(c, { plugins, ...extra }) {
     maintainAspectRatio: false,
     interaction: { mode: 'nearest', axis: 'x', intersect: false },
     scales: {
-      x: axis(`requested acceleration a_des (${UNIT_TEXT.acceleration})`, c),
-      y: axis(`acceleration a (${UNIT_TEXT.acceleration})`, c),
+      x: axis(`requested acceleration a_des (${UNIT_TEXT.acceleration})`),
+      y: axis(`acceleration a (${UNIT_TEXT.acceleration})`),
     },
     ...extra,
     plugins: {
@@ -117,7 +151,7 @@ function options(c, { plugins, ...extra }) {
         },
       },
       legend: { display: false },
-      requestLine: { x: null, color: c.marker },
+      requestLine: { x: null },
       ...plugins,
     },
   };
@@ -135,13 +169,24 @@ export function captionLines({ bounds, actual, sweep }, state) {
   return [`${caseSentence(state)}.`, `${atRequest}.`];
 }
 
-// A chart of the lab's datasets; extra adds to its options and plugins to its
-// plugins (the exported figure's size, legend, title and background).
+// The plot's shape in words, for its description: the band at both ends of
+// the sweep (the caption gives it at the current request) and the lines in it.
+export function shapeSentence({ sweep }) {
+  if (!sweep) return '';
+  const unit = UNIT_TEXT.acceleration;
+  const at = (i) => `${intervalText([sweep.lo[i], sweep.hi[i]], unit)} at a_des = ${quantityText(sweep.aDes[i], unit)}`;
+  const lines = sweep.selected ? 'The nominal line (dashed) and the selected model (diamonds) lie' : 'The nominal line (dashed) lies';
+  return `Across the plot the band goes from ${at(0)} to ${at(sweep.aDes.length - 1)}. ${lines} inside it.`;
+}
+
+// A chart of the lab's datasets in palette; extra adds to its options and
+// plugins to its plugins (the exported figure's size, legend, title and
+// background).
 export function buildChart(canvas, palette, extra = {}, plugins = []) {
   Chart.defaults.font.family = palette.font;
-  return new Chart(canvas, {
-    type: 'line', data: { datasets: datasets(palette) }, options: options(palette, extra), plugins: [requestLine, ...plugins],
-  });
+  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [requestLine, ...plugins] };
+  paint(config, palette);
+  return new Chart(canvas, config);
 }
 
 // Puts one evaluated state on chart; an empty chart when there is no band.
@@ -168,16 +213,23 @@ export function plot(chart, result, state) {
 // screen's would print blurred, so the chart is redrawn finer for printing.
 const PRINT_PIXEL_RATIO = 3;
 
-export function createChart(canvas, { emptyNote, captionText }) {
+
+// The live chart: repainted when the screen turns dark or light, and for
+// printing in the paper palette at three times the screen's density.
+export function createChart(canvas, { emptyNote, captionText, description }) {
   const chart = buildChart(canvas, paletteOf(canvas));
-  const forPrint = (ratio) => () => {
-    chart.options.devicePixelRatio = ratio;
+  const repaint = (palette, pixelRatio) => {
+    paint(chart, palette);
+    chart.options.devicePixelRatio = pixelRatio;
     chart.resize();
+    chart.update('none');
   };
-  const sharpen = forPrint(PRINT_PIXEL_RATIO);
-  const restore = forPrint(undefined);
-  addEventListener('beforeprint', sharpen);
-  addEventListener('afterprint', restore);
+  const toScreen = () => repaint(paletteOf(canvas), undefined);
+  const toPaper = () => repaint(paperPalette(canvas.parentElement), PRINT_PIXEL_RATIO);
+  const scheme = matchMedia('(prefers-color-scheme: dark)');
+  scheme.addEventListener('change', toScreen);
+  addEventListener('beforeprint', toPaper);
+  addEventListener('afterprint', toScreen);
   return {
     chart,
     render(result, state) {
@@ -191,10 +243,12 @@ export function createChart(canvas, { emptyNote, captionText }) {
         span.textContent = `${line} `;
         return span;
       }));
+      description.textContent = shapeSentence(result);
     },
     destroy() {
-      removeEventListener('beforeprint', sharpen);
-      removeEventListener('afterprint', restore);
+      scheme.removeEventListener('change', toScreen);
+      removeEventListener('beforeprint', toPaper);
+      removeEventListener('afterprint', toScreen);
       chart.destroy();
     },
   };

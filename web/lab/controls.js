@@ -1,8 +1,32 @@
 // Labelled controls for numeric quantities: a slider and a number box kept in
 // sync (drag for a feel, type for a precise value), the unit, and a slot for
-// the core's message when the value breaks a rule.
+// the core's message when the value breaks a rule. The sliders' keys and
+// drags go through slider-steps.js.
+import { decimalsOf, fixedText, spoken } from './format.js';
 import { QUANTITIES } from './quantities.js';
+import { fineStep, inputTarget, keyTarget } from './slider-steps.js';
 import { createControlMarkup } from './template.js';
+
+// "requested acceleration 1.00 radians per second squared": the value with
+// its step's decimals, or all of its own if it has more (a typed 0.123456).
+function valueText(spec, value) {
+  if (!Number.isFinite(value)) return `${spec.name}: not a number`;
+  const fixed = fixedText(value, decimalsOf(spec.step));
+  const text = Number(fixed) === value ? fixed : String(value);
+  return [spec.name, spoken(text), spec.unit.spoken].filter(Boolean).join(' ');
+}
+
+// The slider's range and where it starts from: the state's value, or the
+// thumb's while the box holds no number.
+function rangeOf(control) {
+  const { slider, spec, value } = control;
+  return {
+    value: Number.isFinite(value) ? value : slider.valueAsNumber,
+    min: Number(slider.min),
+    max: Number(slider.max),
+    step: spec.step,
+  };
+}
 
 function fillSymbol(element, symbol) {
   if (!symbol) {
@@ -36,24 +60,42 @@ function buildControl(key, idFor, onInput) {
   // it, so the band disappears instead of showing the previous value.
   box.addEventListener('input', () => onInput(key, box.valueAsNumber));
 
-  const inputs = [box];
+  const control = { key, spec, root, slider: null, box, message, inputs: [box], value: NaN };
   if (spec.slider === false) {
     slider.remove();
     label.htmlFor = ids.box;
-  } else {
-    slider.id = ids.slider;
-    label.htmlFor = ids.slider;
-    slider.step = String(spec.step);
-    if (spec.min !== undefined) Object.assign(slider, { min: String(spec.min), max: String(spec.max) });
-    slider.setAttribute('aria-describedby', ids.message);
-    slider.addEventListener('input', () => onInput(key, slider.valueAsNumber));
-    inputs.push(slider);
+    return control;
   }
-  return { key, spec, root, slider: spec.slider === false ? null : slider, box, message, inputs };
+  slider.id = ids.slider;
+  label.htmlFor = ids.slider;
+  slider.step = String(fineStep(spec.step));
+  if (spec.min !== undefined) Object.assign(slider, { min: String(spec.min), max: String(spec.max) });
+  slider.setAttribute('aria-describedby', ids.message);
+  slider.addEventListener('keydown', (event) => {
+    const to = keyTarget(event, rangeOf(control));
+    if (to === undefined) return;
+    event.preventDefault();
+    onInput(key, to);
+  });
+  // A drag starts on the slider and may end anywhere.
+  let dragging = false;
+  const endDrag = () => { dragging = false; };
+  slider.addEventListener('pointerdown', () => {
+    dragging = true;
+    for (const type of ['pointerup', 'pointercancel']) addEventListener(type, endDrag, { once: true });
+  });
+  slider.addEventListener('input', () => {
+    onInput(key, inputTarget(slider.valueAsNumber, rangeOf(control), dragging));
+    // When the value did not change, nothing redrew: put the thumb back on it.
+    if (Number.isFinite(control.value)) slider.value = String(control.value);
+  });
+  Object.assign(control, { slider, inputs: [box, slider] });
+  return control;
 }
 
 function syncControl(control, state) {
   const value = state[control.key];
+  control.value = value;
   const { slider, box, spec } = control;
   // Rewriting the box while its text already means this value would move the
   // caret and eat a trailing "0" the student is typing.
@@ -64,7 +106,7 @@ function syncControl(control, state) {
     if (min < max) Object.assign(slider, { min: String(min), max: String(max) });
   }
   if (Number.isFinite(value)) slider.value = String(value);
-  slider.setAttribute('aria-valuetext', Number.isFinite(value) ? `${value} ${spec.unit.spoken}`.trim() : 'not a number');
+  slider.setAttribute('aria-valuetext', valueText(spec, value));
 }
 
 // idFor makes the lab's ids, so two labs' controls never share one.

@@ -1,7 +1,8 @@
 // The figure as a PNG for slides and handouts: the lab's chart drawn again off
 // screen at a fixed size, with a legend and the case as its title (on the page
-// both are HTML, which a canvas export would lose), on white: a transparent
-// PNG loses its dark text on a dark slide or in a dark-mode viewer.
+// both are HTML, which a canvas export would lose), on white and in the light
+// palette whatever the screen's: a transparent PNG loses its dark text on a
+// dark slide or in a dark-mode viewer.
 import { Legend } from 'chart.js';
 import { buildChart, captionLines, paletteOf, plot } from './chart.js';
 
@@ -9,11 +10,12 @@ const TITLE = 'Acceleration band of a robot joint under model uncertainty';
 const SIZE = { width: 960, height: 600 };
 const PIXEL_RATIO = 2;
 
-// The page's legend, in the same order and words.
+// The page's legend, in the same order and words: each item drawn like its
+// dataset (the dashed line, the diamond), so print in grey still tells them apart.
 const LEGEND = [
   { label: 'a_max', text: 'allowed band [a_min, a_max]', pointStyle: 'rect' },
   { label: 'nominal a', text: 'nominal prediction a = a_des', pointStyle: 'line' },
-  { label: 'selected a', text: 'selected actual model', pointStyle: 'line' },
+  { label: 'selected a', text: 'selected actual model', pointStyle: 'rectRot' },
   { label: 'band end', text: 'band ends at the current a_des', pointStyle: 'circle' },
 ];
 
@@ -42,11 +44,11 @@ const paper = {
 // canvas is laid out inside it, hidden, so it takes the lab's fonts.
 export function figurePng(holder, result, state) {
   const frame = document.createElement('div');
-  frame.className = 'figure-render';
+  frame.className = 'figure-render paper';
   const canvas = document.createElement('canvas');
   frame.append(canvas);
   holder.append(frame);
-  const palette = paletteOf(holder);
+  const palette = paletteOf(frame);
   const chart = buildChart(canvas, palette, {
     responsive: false,
     devicePixelRatio: PIXEL_RATIO,

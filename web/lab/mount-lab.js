@@ -5,6 +5,7 @@
 // file and every host page mount labs this way. This module is also the
 // mount API's bundle entry (build/site/accel-lab.js).
 import { createActions } from './actions.js';
+import { createAnnouncer } from './announcer.js';
 import { createChart } from './chart.js';
 import { createChoices } from './choices.js';
 import { createControls } from './controls.js';
@@ -98,9 +99,12 @@ export async function mountLab(element, options = {}) {
   );
   removeEmpty(root, view);
 
-  const chart = createChart(part('plot'), { emptyNote: part('plot-empty'), captionText: part('plot-caption') });
+  const chart = createChart(part('plot'), {
+    emptyNote: part('plot-empty'), captionText: part('plot-caption'), description: part('plot-description'),
+  });
   const readouts = createReadouts(part('readouts'));
-  const table = createPlotTable(part('plot-data'));
+  const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table') });
+  const announcer = createAnnouncer(part('announcer'));
   const link = () => new URL(queryFor(state.get(), view), base).href;
   let latest = null;
   const actions = part('actions') && createActions({
@@ -126,14 +130,18 @@ export async function mountLab(element, options = {}) {
   function render(current) {
     const result = evaluate(core, current);
     latest = { state: current, result };
+    // The chart first: Chart.js measures text, which makes the browser lay
+    // out whatever changed before; done before this redraw's changes, that
+    // is nothing, and the page is laid out once, at the next frame.
+    chart.render(result, current);
     controls.sync(current);
     choices.sync(current);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
     showNote(part('mode-note'), current.certified ? CERTIFIED_NOTE : '');
     readouts.render(result);
-    chart.render(result, current);
     table.render(result);
     actions?.render(result);
+    announcer.render(result);
   }
   state.subscribe(render);
   render(state.get());
@@ -170,6 +178,8 @@ export async function mountLab(element, options = {}) {
     destroy() {
       if (destroyed) return;
       destroyed = true;
+      announcer.destroy();
+      table.destroy();
       chart.destroy();
       root.remove();
       mountedIds.delete(id);

@@ -4,7 +4,7 @@
 import { reportHeight } from './embed-height.js';
 import { mountLab } from './mount-lab.js';
 import { showNote } from './note.js';
-import { createUrlWriter, readQuery } from './url.js';
+import { createUrlWriter, ignoredNote, readQuery } from './url.js';
 
 // The page's address without its query, which the lab's links replace.
 function pageAddress() {
@@ -16,7 +16,7 @@ function pageAddress() {
 
 export async function startPage() {
   const { options, notes } = readQuery(location.search);
-  if (notes.length) showNote(document.getElementById('url-note'), `The link was partly ignored: ${notes.join('; ')}.`);
+  showNote(document.getElementById('url-note'), ignoredNote(notes));
   document.documentElement.classList.toggle('is-embed', Boolean(options.embed));
   if (options.embed) reportHeight();
 

@@ -1,34 +1,68 @@
-// The plot's text alternative: its data as a table, filled only while its
-// <details> is open, since a few hundred rows per slider step would cost more
-// than the plot itself.
+// The plot's text alternative: its data as a table, linked from the canvas
+// (aria-details). It is always in the page for assistive technology; "Show
+// data" shows it on screen too, as a scrolling region that takes focus so it
+// can be scrolled from the keyboard. Out of sight, it is refreshed once the
+// input pauses: a few hundred cells laid out again at every slider step
+// would cost more than the plot, for rows no one reads mid-drag. On screen it
+// follows every step. Either way only cells whose text changed are written.
 import { sixDecimals } from './format.js';
 
-export function createPlotTable(details) {
-  const body = details.querySelector('tbody');
+const COLUMNS = 4;
+const SETTLE_MS = 600;
+
+function rowsFor(sweep) {
+  if (!sweep) return [];
+  return Array.from(sweep.aDes, (x, i) => [x, sweep.lo[i], sweep.hi[i], sweep.selected?.[i]]);
+}
+
+function newRow() {
+  const tr = document.createElement('tr');
+  for (let i = 0; i < COLUMNS; i++) tr.append(document.createElement('td'));
+  return tr;
+}
+
+export function createPlotTable({ toggle, region }) {
+  const body = region.querySelector('tbody');
+  const rows = [];
   let latest = null;
+  let timer = null;
+  let filled = false;
 
   function fill() {
-    if (!details.open) return;
-    const sweep = latest;
-    const rows = sweep
-      ? Array.from(sweep.aDes, (x, i) => [x, sweep.lo[i], sweep.hi[i], sweep.selected?.[i]])
-      : [];
-    body.replaceChildren(...rows.map((row) => {
-      const tr = document.createElement('tr');
-      for (const value of row) {
-        const td = document.createElement('td');
-        td.textContent = value === undefined ? '—' : sixDecimals(value);
-        tr.append(td);
-      }
-      return tr;
+    clearTimeout(timer);
+    filled = true;
+    const values = rowsFor(latest);
+    while (rows.length > values.length) rows.pop().remove();
+    while (rows.length < values.length) rows.push(body.appendChild(newRow()));
+    values.forEach((row, i) => row.forEach((value, j) => {
+      const cell = rows[i].cells[j];
+      const text = value === undefined ? '—' : sixDecimals(value);
+      if (cell.textContent !== text) cell.textContent = text;
     }));
   }
 
-  details.addEventListener('toggle', fill);
+  const shown = () => !region.classList.contains('visually-hidden');
+  function show(visible) {
+    region.classList.toggle('visually-hidden', !visible);
+    // Out of sight it must not be a Tab stop.
+    if (visible) region.tabIndex = 0;
+    else region.removeAttribute('tabindex');
+    toggle.textContent = visible ? 'Hide data' : 'Show data';
+    if (visible) fill();
+  }
+  toggle.addEventListener('click', () => show(!shown()));
+  show(false);
+
   return {
+    // The lab as it opens is filled at once.
     render({ sweep }) {
       latest = sweep ?? null;
-      fill();
+      clearTimeout(timer);
+      if (!filled || shown()) fill();
+      else timer = setTimeout(fill, SETTLE_MS);
+    },
+    destroy() {
+      clearTimeout(timer);
     },
   };
 }

@@ -49,6 +49,7 @@ export const QUANTITIES = {
 
 export const UNIT_TEXT = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.text]));
 export const UNIT_ASCII = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.ascii]));
+export const UNIT_SPOKEN = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.spoken]));
 
 export const INITIAL_STATE = Object.freeze({
   ...Object.fromEntries(NUMBER_KEYS.map((key) => [key, QUANTITIES[key].initial])),

@@ -17,6 +17,20 @@ const LAB = `
 
     <div class="panel controls" data-part="controls-panel">
       <h2 class="visually-hidden">Controls</h2>
+      <details class="keyboard-help">
+        <summary>Keyboard help</summary>
+        <dl>
+          <div><dt><kbd>Tab</kbd>, <kbd>Shift</kbd>+<kbd>Tab</kbd></dt><dd>next, previous control</dd></div>
+          <div><dt><kbd>←</kbd> <kbd>→</kbd> or <kbd>↓</kbd> <kbd>↑</kbd></dt><dd>a slider one step (0.01; 0.05 for v, a<sub>des</sub> and the positions)</dd></div>
+          <div><dt><kbd>Shift</kbd>+arrow</dt><dd>a tenth of a step</dd></div>
+          <div><dt><kbd>Page Up</kbd>, <kbd>Page Down</kbd></dt><dd>ten steps</dd></div>
+          <div><dt><kbd>Home</kbd>, <kbd>End</kbd></dt><dd>the slider’s ends</dd></div>
+          <div><dt>Number box</dt><dd>type any value; <kbd>↓</kbd> <kbd>↑</kbd> one step</dd></div>
+          <div><dt>Named positions</dt><dd>arrows pick one</dd></div>
+          <div><dt><kbd>Enter</kbd>, <kbd>Space</kbd></dt><dd>press a button</dd></div>
+        </dl>
+        <p>After a change, a screen reader hears the new acceleration range once the input pauses.</p>
+      </details>
 
       <fieldset class="group" data-group="box">
         <legend class="group-title">Nominal model and its box</legend>
@@ -45,16 +59,18 @@ const LAB = `
     <div class="panel figure">
       <h2 class="visually-hidden">The acceleration band over the requested acceleration</h2>
       <ul class="legend">
-        <li><span class="swatch swatch-band"></span><span>allowed band [a<sub>min</sub>, a<sub>max</sub>]</span></li>
-        <li><span class="swatch swatch-nominal"></span><span>nominal prediction a = a<sub>des</sub></span></li>
-        <li><span class="swatch swatch-selected"></span><span>selected actual model</span></li>
-        <li><span class="swatch swatch-marker"></span><span>band ends at the current a<sub>des</sub></span></li>
+        <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><rect class="swatch-band" x="0.75" y="2" width="26.5" height="10"/></svg><span>allowed band [a<sub>min</sub>, a<sub>max</sub>]</span></li>
+        <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-nominal" x1="0" y1="7" x2="28" y2="7"/></svg><span>nominal prediction a = a<sub>des</sub></span></li>
+        <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-selected" x1="0" y1="7" x2="28" y2="7"/><path class="swatch-selected-point" d="M14 2.5 L18.5 7 L14 11.5 L9.5 7 Z"/></svg><span>selected actual model</span></li>
+        <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><circle class="swatch-marker" cx="14" cy="7" r="4.5"/></svg><span>band ends at the current a<sub>des</sub></span></li>
       </ul>
       <div class="plot-frame">
-        <canvas data-part="plot" role="img" aria-label="Plot of the acceleration band over the requested acceleration" aria-describedby="plot-caption"></canvas>
+        <canvas data-part="plot" role="img" aria-label="Plot of the acceleration band over the requested acceleration" aria-describedby="plot-caption plot-description" aria-details="plot-data"></canvas>
         <p id="plot-empty" class="plot-empty" data-part="plot-empty" hidden>No band: an input breaks a rule of the model (see its message).</p>
       </div>
       <p id="plot-caption" class="plot-caption" data-part="plot-caption"></p>
+      <p id="plot-description" class="visually-hidden" data-part="plot-description"></p>
+      <p class="visually-hidden" data-part="announcer" role="status"></p>
       <p class="note" data-part="mode-note" role="status" hidden></p>
       <p class="note is-error" data-part="global-error" role="alert" hidden></p>
     </div>
@@ -114,17 +130,18 @@ const LAB = `
         </table>
         <p class="extremes" data-readout="extremes"></p>
       </div>
-      <details class="plot-data" data-part="plot-data">
-        <summary>The plotted values as a table</summary>
-        <div class="table-scroll">
+      <div class="plot-data" data-part="plot-data">
+        <button type="button" class="data-toggle" data-part="data-toggle" aria-controls="plot-data">Show data</button>
+        <div id="plot-data" class="table-scroll visually-hidden" data-part="data-table" role="group" aria-labelledby="plot-data-caption">
           <table>
+            <caption id="plot-data-caption">The plotted values, in rad/s²: the band and the selected model at each requested a<sub>des</sub></caption>
             <thead>
-              <tr><th scope="col">a<sub>des</sub> (rad/s²)</th><th scope="col">a<sub>min</sub></th><th scope="col">a<sub>max</sub></th><th scope="col">selected a</th></tr>
+              <tr><th scope="col">a<sub>des</sub></th><th scope="col">a<sub>min</sub></th><th scope="col">a<sub>max</sub></th><th scope="col">selected a</th></tr>
             </thead>
             <tbody></tbody>
           </table>
         </div>
-      </details>
+      </div>
     </div>
 
     <div class="panel lesson" data-part="lesson">
@@ -157,7 +174,7 @@ const CONTROL = `
   <p class="control-message" role="alert"></p>
 </div>`;
 
-const REFERENCE_ATTRIBUTES = ['for', 'aria-labelledby', 'aria-describedby', 'aria-controls'];
+const REFERENCE_ATTRIBUTES = ['for', 'aria-labelledby', 'aria-describedby', 'aria-controls', 'aria-details'];
 
 let parsed = null;
 function templates() {

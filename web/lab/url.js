@@ -1,7 +1,10 @@
 // The lab's options as a link. readQuery turns a query string into mountLab
 // options and never fails: what it cannot use is left out with a note, so a
-// bad link still opens a working lab. queryFor writes them back, naming only
-// what differs from the default example.
+// bad link still opens a working lab. Link text is data: it is checked
+// against fixed names and a number's grammar, and only ever shown as text.
+// A key given twice takes its last value (so a parameter appended to a copied
+// link overrides it), with a note. queryFor writes the options back, naming
+// only what differs from the default example.
 import { DEFAULT_VIEW, LINK_KEYS, LISTS } from './options.js';
 import { describeCase, findPreset, presetSlug } from './presets.js';
 import { FLAG_KEYS, NUMBER_KEYS } from './quantities.js';
@@ -9,12 +12,23 @@ import { FLAG_KEYS, NUMBER_KEYS } from './quantities.js';
 const SWITCHES = [...FLAG_KEYS, 'embed'];
 const BOOLEANS = new Map([['1', true], ['true', true], ['0', false], ['false', false]]);
 
-// Link text is shown back in the notes; a pasted essay should not be.
-const quoted = (text) => `"${text.length > 40 ? `${text.slice(0, 40)}…` : text}"`;
+// Link text is shown back in the notes; a pasted essay should not be, nor
+// invisible characters that could reorder the note's text.
+function quoted(text) {
+  const short = text.length > 40 ? `${text.slice(0, 40)}…` : text;
+  return `"${short.replace(/[\p{Cc}\p{Cf}]/gu, '\uFFFD')}"`;
+}
 
-// Number('') is 0 and Number(' 1 ') is 1: insist on a written number.
-function readNumber(text) {
-  const value = /^\s*$/.test(text) ? NaN : Number(text);
+// A decimal number as people write one. Number() would also take '', '0x10',
+// 'Infinity' and '0b1'. No nested quantifiers, so a 10 kB string costs
+// linear time.
+const DECIMAL = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
+
+function readNumber(key, text, notes) {
+  const written = text.trim();
+  const value = DECIMAL.test(written) ? Number(written) : NaN;
+  if (Number.isNaN(value)) notes.push(`${key}=${quoted(text)} is not a number`);
+  else if (!Number.isFinite(value)) notes.push(`${key}=${quoted(text)} is too large`);
   return Number.isFinite(value) ? value : undefined;
 }
 
@@ -34,11 +48,7 @@ function readList(name, text, notes) {
 }
 
 function readValue(key, text, notes) {
-  if (NUMBER_KEYS.includes(key)) {
-    const value = readNumber(text);
-    if (value === undefined) notes.push(`${key}=${quoted(text)} is not a number`);
-    return value;
-  }
+  if (NUMBER_KEYS.includes(key)) return readNumber(key, text, notes);
   if (SWITCHES.includes(key)) {
     if (!BOOLEANS.has(text)) notes.push(`${key}=${quoted(text)} is not 0 or 1`);
     return BOOLEANS.get(text);
@@ -52,17 +62,33 @@ function readValue(key, text, notes) {
 }
 
 export function readQuery(search) {
+  const last = new Map();
+  const count = new Map();
+  for (const [key, text] of new URLSearchParams(search)) {
+    last.set(key, text);
+    count.set(key, (count.get(key) ?? 0) + 1);
+  }
   const options = {};
   const notes = [];
-  for (const [key, text] of new URLSearchParams(search)) {
+  for (const [key, text] of last) {
     if (!LINK_KEYS.includes(key)) {
       notes.push(`unknown parameter ${quoted(key)}`);
       continue;
     }
+    if (count.get(key) > 1) notes.push(`${key} is given ${count.get(key)} times; the last is used`);
     const value = readValue(key, text, notes);
     if (value !== undefined) options[key] = value;
   }
   return { options, notes };
+}
+
+// The notes as one sentence; a link with hundreds of bad parts gets the first few.
+const SHOWN_NOTES = 5;
+export function ignoredNote(notes) {
+  if (notes.length === 0) return '';
+  const more = notes.length - SHOWN_NOTES;
+  const shown = more > 0 ? [...notes.slice(0, SHOWN_NOTES), `${more} more`] : notes;
+  return `The link was partly ignored: ${shown.join('; ')}.`;
 }
 
 const sameList = (a, b) => a.length === b.length && a.every((item, i) => item === b[i]);

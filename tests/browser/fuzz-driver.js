@@ -1,0 +1,247 @@
+// The fuzz test's driver, run inside the lab's page (fuzz.test.mjs serves it
+// and the JS API, bundled on its own, from /__fuzz__/). A seeded stream of
+// steps works the lab's real controls through DOM events: slider keys and
+// drags, typed text (garbage too), preset and position clicks, the reset and
+// the toggles. After each step the page must show what a second, independent
+// core (not the lab's, nor its evaluate code) gives for the page's state, or
+// the error that core reports.
+import { AccelInputError, loadCore } from './api.js';
+
+const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
+const POSITION_KEYS = ['sJ', 'sB', 'sD'];
+const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, 'aFrom', 'aTo'];
+const SLIDER_KEYS = NUMBER_KEYS.filter((key) => key !== 'aFrom' && key !== 'aTo');
+const SWEEP_POINTS = 201;
+const UNITS = { torque: 'N·m', inertia: 'kg·m²', damping: 'N·m·s/rad', acceleration: 'rad/s²' };
+const KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'PageUp', 'PageDown', 'Home', 'End'];
+const GARBAGE = ['', 'abc', '1e999', '-1e999', '-', '.', '1..2', '<script>window.pwned=1</script>', '0x10', ' 3', '1,5',
+  '−1', 'NaN', 'Infinity', '١٢', '1e', '++1', '"\'`', 'javascript:alert(1)', '9'.repeat(400), '0.'.padEnd(10_000, '0')];
+const EXTREMES = ['1e308', '-1e308', '5e-324', '-5e-324', '1e-300', '0', '-0', '1e21', '123456789.123456789', '-2.5e-7'];
+
+// mulberry32: small, fast, and the same stream for the same seed everywhere.
+function random(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const six = (x) => {
+  const text = x.toFixed(6);
+  return Number(text) === 0 ? text.replace('-', '') : text;
+};
+const pick = (object, keys) => Object.fromEntries(keys.map((key) => [key, object[key]]));
+
+// What the page must show for state, from the independent core.
+function expected(core, state) {
+  const nan = NUMBER_KEYS.filter((key) => !Number.isFinite(state[key]));
+  if (nan.length) return { nan, errors: [] };
+  const errors = [];
+  const attempt = (call) => {
+    try {
+      return call();
+    } catch (error) {
+      if (!(error instanceof AccelInputError)) throw error;
+      errors.push(error.message);
+      return undefined;
+    }
+  };
+  const params = pick(state, PARAMETER_KEYS);
+  const bounds = attempt(() => core.bounds(params));
+  if (!bounds) return { nan, errors };
+  const model = attempt(() => core.selectedModel(params, pick(state, POSITION_KEYS)));
+  const actual = model && attempt(() => core.actual(params, model));
+  const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
+  const sweep = attempt(() => core.sweep(params, model ? { ...range, model } : range));
+  return { nan, errors, bounds, model, actual, sweep };
+}
+
+// The readouts' [text, data-value] the expected result gives.
+function expectedReadouts({ bounds, model, actual }) {
+  const one = (x, unit) => [`${six(x)} ${unit}`, String(x)];
+  const range = ([lo, hi], unit) => [`[${six(lo)}, ${six(hi)}] ${unit}`, `${lo},${hi}`];
+  const none = ['—', ''];
+  return {
+    torque: bounds ? one(bounds.torque, UNITS.torque) : none,
+    numerator: bounds ? range(bounds.numerator, UNITS.torque) : none,
+    acceleration: bounds ? range(bounds.acceleration, UNITS.acceleration) : none,
+    'worst-error': bounds ? one(bounds.worstError, UNITS.acceleration) : none,
+    'selected-j': model ? one(model.j, UNITS.inertia) : none,
+    'selected-b': model ? one(model.b, UNITS.damping) : none,
+    'selected-d': model ? one(model.d, UNITS.torque) : none,
+    'selected-acceleration': actual ? one(actual.acceleration, UNITS.acceleration) : none,
+    'selected-error': actual ? one(actual.error, UNITS.acceleration) : none,
+  };
+}
+
+const sameNumbers = (a, b) => a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
+
+// Every difference between the page and want, as text; empty when they agree.
+function differences(root, lab, state, want) {
+  const found = [];
+  const shown = Object.fromEntries([...root.querySelectorAll('[data-readout]')].map((e) => [e.dataset.readout, e]));
+  for (const [name, [text, value]] of Object.entries(expectedReadouts(want))) {
+    const element = shown[name];
+    if (element.textContent !== text || element.dataset.value !== value) {
+      found.push(`${name}: shows "${element.textContent}" (${element.dataset.value}), the core gives "${text}" (${value})`);
+    }
+  }
+  for (const cell of root.querySelectorAll('[data-candidate]')) {
+    const [numerator, inertia] = cell.dataset.candidate.split('-');
+    const candidate = want.bounds?.candidates.find((c) => c.numerator === numerator && c.inertia === inertia);
+    const attains = candidate ? [candidate.attainsMin && 'min', candidate.attainsMax && 'max'].filter(Boolean).join(' ') : undefined;
+    if (cell.dataset.value !== (candidate ? String(candidate.acceleration) : '') || cell.dataset.attains !== attains) {
+      found.push(`candidate ${cell.dataset.candidate}: ${cell.dataset.value} ${cell.dataset.attains}`);
+    }
+  }
+  // The messages: "Enter a number." beside each empty box, the core's message somewhere in the lab.
+  const messages = [...root.querySelectorAll('.control-message, [data-part="global-error"]')].map((e) => e.textContent).join(' ');
+  for (const key of want.nan) {
+    if (root.querySelector(`#lab-${key}-message`).textContent !== 'Enter a number.') found.push(`no "Enter a number." beside ${key}`);
+  }
+  for (const message of want.errors) if (!messages.includes(message)) found.push(`the core's message is not shown: ${message}`);
+  if (!want.nan.length && !want.errors.length && messages.trim()) found.push(`a message with no error: ${messages.trim()}`);
+  // The plot: the core's sweep, or nothing.
+  const sets = Object.fromEntries(lab.chart.data.datasets.map((set) => [set.label, set.data]));
+  const { sweep } = want;
+  for (const [label, ys] of [['a_min', sweep?.lo], ['a_max', sweep?.hi], ['nominal a', sweep?.nominal], ['selected a', sweep?.selected]]) {
+    const data = sets[label];
+    if (!sameNumbers(data.map((p) => p.y), ys ? Array.from(ys) : []) || (ys && !sameNumbers(data.map((p) => p.x), Array.from(sweep.aDes)))) {
+      found.push(`the plotted ${label} is not the core's sweep`);
+    }
+  }
+  // The data table on screen follows every step (out of sight it waits for a pause).
+  const table = root.querySelector('[data-part="data-table"]');
+  const rows = table.querySelector('tbody').rows;
+  if (table.classList.contains('visually-hidden')) { /* checked once the input settles */ } else if (rows.length !== (sweep?.aDes.length ?? 0)) {
+    found.push(`the data table has ${rows.length} rows`);
+  } else if (sweep && rows[rows.length - 1].cells[2].textContent !== six(sweep.hi.at(-1))) found.push('the data table\'s last row');
+  // Each input shows the state.
+  for (const key of NUMBER_KEYS) {
+    const box = root.querySelector(`#lab-${key}-box`);
+    if (!Object.is(box.valueAsNumber, state[key]) && !(Number.isNaN(state[key]) && box.value === '')) {
+      found.push(`the ${key} box shows "${box.value}", the state holds ${state[key]}`);
+    }
+  }
+  return found;
+}
+
+export async function createFuzzer(seed, wasmUrl) {
+  const core = await loadCore({ wasmUrl });
+  const next = random(seed);
+  const choose = (items) => items[Math.floor(next() * items.length)];
+  const root = document.querySelector('.accel-lab');
+  const lab = window.accelLab;
+  const el = (selector) => root.querySelector(selector);
+  const errors = [];
+  addEventListener('error', (event) => errors.push(event.message));
+  addEventListener('unhandledrejection', (event) => errors.push(String(event.reason)));
+
+  const dispatch = (element, type) => element.dispatchEvent(new Event(type, { bubbles: true }));
+  const plausible = (key) => {
+    const slider = el(`#lab-${key}-slider`);
+    const [min, max] = slider ? [Number(slider.min), Number(slider.max)] : [-5, 5];
+    const span = max - min || 1;
+    return (min - 0.1 * span + next() * 1.2 * span).toFixed(Math.floor(next() * 7));
+  };
+
+  // Each step: what it did, for the failure message, and a check of the
+  // state it must have left that the core cannot judge.
+  const steps = [
+    [30, () => {
+      const key = choose(SLIDER_KEYS);
+      const slider = el(`#lab-${key}-slider`);
+      const before = lab.getState()[key];
+      const init = { key: choose(KEYS), shiftKey: next() < 0.3, bubbles: true, cancelable: true };
+      slider.dispatchEvent(new KeyboardEvent('keydown', init));
+      const after = lab.getState()[key];
+      const [min, max] = [Number(slider.min), Number(slider.max)];
+      const up = ['ArrowRight', 'ArrowUp', 'PageUp'].includes(init.key);
+      const ok = init.key === 'Home' ? after === min : init.key === 'End' ? after === max
+        : Number.isNaN(before) || (up ? after >= Math.min(before, max) : after <= Math.max(before, min));
+      return [`${init.shiftKey ? 'Shift+' : ''}${init.key} on the ${key} slider (${before} → ${after})`, ok];
+    }],
+    [12, () => {
+      const key = choose(SLIDER_KEYS);
+      const slider = el(`#lab-${key}-slider`);
+      const [min, max] = [Number(slider.min), Number(slider.max)];
+      slider.value = String(min + next() * (max - min));
+      const raw = slider.valueAsNumber;
+      dispatch(slider, 'input');
+      dispatch(slider, 'change');
+      const after = lab.getState()[key];
+      return [`drag the ${key} slider to ${raw} (→ ${after})`, after >= min && after <= max];
+    }],
+    [28, () => {
+      const key = choose(NUMBER_KEYS);
+      const roll = next();
+      const text = roll < 0.8 ? plausible(key) : roll < 0.9 ? choose(EXTREMES) : choose(GARBAGE);
+      const box = el(`#lab-${key}-box`);
+      box.value = text;
+      const value = box.valueAsNumber;
+      dispatch(box, 'input');
+      dispatch(box, 'change');
+      return [`type "${text.length > 40 ? `${text.slice(0, 40)}…` : text}" into ${key}`, Object.is(lab.getState()[key], value)];
+    }],
+    [12, () => {
+      const button = choose([...root.querySelectorAll('[data-preset]')]);
+      button.click();
+      return [`click preset ${button.dataset.preset}`, button.getAttribute('aria-pressed') === 'true'];
+    }],
+    [8, () => {
+      const radio = choose([...root.querySelectorAll('input[type="radio"]')]);
+      radio.click();
+      return [`pick position ${radio.value}`, radio.checked];
+    }],
+    [3, () => {
+      el('[data-part="reset"]').click();
+      return ['reset', lab.getState().jHat === 1 && lab.getState().aTo === 2];
+    }],
+    [8, () => {
+      const toggle = choose([el('[data-part="data-toggle"]'), el('.keyboard-help summary')]);
+      const before = JSON.stringify(lab.getState());
+      toggle.click();
+      return [`toggle "${toggle.textContent}"`, JSON.stringify(lab.getState()) === before];
+    }],
+  ];
+  const total = steps.reduce((sum, [weight]) => sum + weight, 0);
+  const draw = () => {
+    let roll = next() * total;
+    return steps.find(([weight]) => (roll -= weight) < 0)[1];
+  };
+
+  let count = 0;
+  // How many steps ended with a band, with only the readouts, with nothing.
+  const seen = { band: 0, readouts: 0, none: 0 };
+  return {
+    // Runs n steps; stops at the first failure and says where.
+    run(n) {
+      for (let i = 0; i < n; i++) {
+        count += 1;
+        const [did, ok] = draw()();
+        const state = lab.getState();
+        const want = expected(core, state);
+        seen[want.sweep ? 'band' : want.bounds ? 'readouts' : 'none'] += 1;
+        const found = ok ? differences(root, lab, state, want) : [`the step left the state wrong: ${JSON.stringify(state)}`];
+        if (errors.length) found.push(...errors.splice(0).map((message) => `uncaught: ${message}`));
+        if ('pwned' in window) found.push('a typed value ran as script');
+        if (found.length) return { failed: { step: count, did, found, state } };
+      }
+      return { steps: count, seen };
+    },
+    // The JS heap after a collection, the lab's WebAssembly memory, and the
+    // independent core's malloc and handle counts.
+    memory() {
+      window.gc();
+      return {
+        jsHeap: performance.memory.usedJSHeapSize,
+        labWasm: window.wasmMemories.map((memory) => memory.buffer.byteLength),
+        core: core.memoryUsage(),
+      };
+    },
+  };
+}

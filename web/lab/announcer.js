@@ -1,0 +1,56 @@
+// The lab's polite live region. Once the input has paused, it says what
+// changed in the result ("Acceleration range now 0.583 to 1.625 radians per
+// second squared, worst error 0.625."), so a screen reader hears what a
+// slider did without a word on every keypress. Three decimals: enough to hear
+// the band move, short enough to listen to. Errors are not repeated here:
+// the message beside the control is an alert of its own.
+import { fixedText, spoken } from './format.js';
+import { UNIT_SPOKEN } from './quantities.js';
+
+const SETTLE_MS = 600;
+
+const say = (x) => spoken(fixedText(x, 3));
+
+// The result in parts, [subject, value], each compared with what was last said.
+function parts({ bounds, actual, sweep }) {
+  const unit = UNIT_SPOKEN.acceleration;
+  if (!bounds) return { band: ['acceleration range', 'none, while an input breaks a rule'] };
+  const [lo, hi] = bounds.acceleration;
+  return {
+    band: ['acceleration range', `${say(lo)} to ${say(hi)} ${unit}, worst error ${say(bounds.worstError)}`],
+    selected: ['selected model', actual ? `${say(actual.acceleration)} ${unit}` : 'none'],
+    plot: ['plot', sweep ? 'shows the band' : 'shows no band'],
+  };
+}
+
+// What changed since said, each "now"; if nothing did, the band "still".
+function announcement(current, said) {
+  const changed = Object.entries(current).filter(([name, [, value]]) => said[name]?.[1] !== value)
+    .map(([, [subject, value]]) => `${subject} now ${value}`);
+  const [subject, value] = current.band;
+  const text = changed.length ? changed.join('; ') : `${subject} still ${value}`;
+  return `${text.charAt(0).toUpperCase()}${text.slice(1)}.`;
+}
+
+export function createAnnouncer(element) {
+  let said = null;
+  let timer = null;
+  return {
+    render(result) {
+      const current = parts(result);
+      // The lab as it opens is on screen; only changes are news.
+      if (said === null) {
+        said = current;
+        return;
+      }
+      clearTimeout(timer);
+      timer = setTimeout(() => {
+        element.textContent = announcement(current, said);
+        said = current;
+      }, SETTLE_MS);
+    },
+    destroy() {
+      clearTimeout(timer);
+    },
+  };
+}
