@@ -97,7 +97,8 @@ std::vector<double> band_requests(const ModelFamily& family, double velocity,
   a_des.reserve(range.points + 2);
   a_des.resize(range.points);
   const double step = (range.to - range.from) / (range.points - 1);
-  for (int i = 0; i + 1 < range.points; ++i) a_des[i] = range.from + step * i;
+  // A step rounded up (as among subnormals) must not carry a point past the end.
+  for (int i = 0; i + 1 < range.points; ++i) a_des[i] = std::min(range.from + step * i, range.to);
   a_des.back() = range.to;
   const Interval zero_torque_numerator = numerator_range(family, 0, velocity);
   for (const double kink : {zero_crossing(family, velocity, zero_torque_numerator.lo),

@@ -184,5 +184,16 @@ TEST(Sweep, HoldsTheKinksAndAgreesWithThePointBounds) {
   EXPECT_EQ(b.a_des.back(), 2);
 }
 
+TEST(Sweep, StaysOrderedWhenTheStepRoundsUp) {
+  // Found by the fuzzer: among subnormals the rounded step overshoots, and the
+  // grid must still end at "to" and increase.
+  const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
+  const auto band = sweep_band(f, 1.0, {7.86e-322, 9.5e-322, 38});
+  ASSERT_TRUE(band.ok()) << band.error();
+  const std::vector<double>& a = band.value().a_des;
+  EXPECT_EQ(a.back(), 9.5e-322);
+  for (std::size_t i = 1; i < a.size(); ++i) EXPECT_LT(a[i - 1], a[i]);
+}
+
 }  // namespace
 }  // namespace accel
