@@ -2,12 +2,14 @@
 // of issue #8, and writes build/bench/results.json and results.md.
 //
 // Usage: node bench/report.mjs STEP.json...  A step file is Google Benchmark's
-// JSON (core_bench) or { step, figures: [{ group, variant, n, nsPerSample,
-// spread }] } (every JS step), so a page benchmark is one more such file.
+// JSON (core_bench), { step, figures: [{ group, variant, n, nsPerSample,
+// spread }] } (the JS API and CLI steps), or the page step's (page_bench.mjs),
+// whose milliseconds and bytes get tables of their own (page_tables.mjs).
 import { execFileSync } from 'node:child_process';
 import { readFile, writeFile } from 'node:fs/promises';
 import os from 'node:os';
 
+import { pageTables, pageTargets } from './page_tables.mjs';
 import { median } from './timing.mjs';
 import { table, ns, percent } from './table.mjs';
 
@@ -33,7 +35,8 @@ const steps = await Promise.all(
 );
 const native = steps.find((s) => s.benchmarks);
 const costs = steps.find((s) => s.costs)?.costs;
-const figures = steps.flatMap((s) => (s.benchmarks ? fromGoogleBenchmark(s) : s.figures));
+const page = steps.find((s) => s.step === 'page');
+const figures = steps.flatMap((s) => (s.benchmarks ? fromGoogleBenchmark(s) : s.figures ?? []));
 const find = (group, variant, n) =>
   figures.find((f) => f.group === group && f.variant === variant && f.n === n);
 
@@ -112,6 +115,7 @@ const targets = [
     target(`WASM (${variant}) sweep at least 2x plain JS`, speedOf('sweep', variant, 'js', [201, 10_000], 2))),
   target('trajectory time linear in n (slope <= 1.1)',
     scaled.map(([g, v]) => ({ holds: slope(g, v) <= 1.1, text: `${titles.get(v)} ${slope(g, v).toFixed(2)}` }))),
+  ...(page ? pageTargets(page).map(([name, checks]) => target(name, checks)) : []),
 ];
 const targetTable = table(['target', 'measured', 'met'],
   targets.map((t) => [t.target, t.measured, t.met ? 'yes' : 'NO']));
@@ -121,7 +125,9 @@ const report = [
     `${machine.freshPageMicroseconds.toFixed(1)} µs. ${machine.compiler}; ${machine.emscripten}; Node ${machine.node}.`,
   'ns a sample: CPU time (the CLI: wall time, a process each run), median of the repetitions; ' +
     'spread: (max - min) / median.',
-  '', figureTable, '', scalingTable, '', targetTable, '',
+  '', figureTable, '', scalingTable, '',
+  ...(page ? [`The page in Chromium ${page.chromium}:`, pageTables(page), ''] : []),
+  targetTable, '',
   ...(costs ? [`WebAssembly costs: a sweep call at 2 points ${ns(costs.sweepCallNs)} ns; at 10^4, copying ` +
     `four arrays out of the heap ${ns(costs.copyOutNsPerSample)} ns a sample, allocating plain JS's ` +
     `three ${ns(costs.jsAllocationNsPerSample)} ns a sample.`, ''] : []),
@@ -129,4 +135,4 @@ const report = [
 console.log(report);
 await writeFile(new URL('build/bench/results.md', root), report);
 await writeFile(new URL('build/bench/results.json', root),
-  `${JSON.stringify({ machine, figures, targets, costs }, null, 2)}\n`);
+  `${JSON.stringify({ machine, figures, page, targets, costs }, null, 2)}\n`);

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The benchmarks (npm run bench; not part of npm test). Builds the native
-# benchmarks and the WebAssembly core with and without SIMD, runs each step,
-# each printing its table and writing build/bench/STEP.json, then prints the
-# combined table and the targets, written to build/bench/results.{json,md}.
+# benchmarks, the WebAssembly core with and without SIMD, and the page; runs
+# each step, each printing its table and writing build/bench/STEP.json, then
+# prints the combined tables and the targets, written to
+# build/bench/results.{json,md}.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -51,8 +52,11 @@ echo "== The CLI: accel-bounds --trajectory end to end"
 node bench/cli_bench.mjs build/bench/native/accel-bounds
 steps+=(build/bench/cli.json)
 
-# A page benchmark goes here: a step writing build/bench/page.json as
-# { step, figures: [{ group, variant, n, nsPerSample, spread }] }.
+echo "== The page in Chromium: slider to redraw, cold load, bytes"
+node scripts/build-site.mjs >/dev/null
+# Chromium runs with glibc's usual settings, as on a student's machine.
+env -u GLIBC_TUNABLES node bench/page_bench.mjs
+steps+=(build/bench/page.json)
 
 echo "== All figures"
 node bench/report.mjs "${steps[@]}"
