@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "accel/bounds.hpp"
@@ -123,6 +124,30 @@ void sweep_certified(benchmark::State& state) {
   per_sample(state, range.points);
 }
 
+// One certified bound at the lesson's default request, with point inputs
+// (the JS API's doubles) and with decimal inputs (the CLI's and the page's
+// typed values, each the one-ulp interval around its decimal).
+void bounds_certified(benchmark::State& state) {
+  ParameterSet p = kLesson;
+  p.a_des = 1;
+  const auto parameters = IntervalParameterSet::points(p);
+  for (auto _ : state) benchmark::DoNotOptimize(certified_bounds(parameters));
+}
+
+void bounds_certified_decimal(benchmark::State& state) {
+  IntervalParameterSet parameters;
+  for (const auto& [key, text] : {std::pair{"jHat", "1"},
+                                  {"bHat", "0.2"},
+                                  {"rJ", "0.2"},
+                                  {"rB", "0.1"},
+                                  {"dMax", "0.2"},
+                                  {"v", "1"},
+                                  {"aDes", "1"}}) {
+    parameters.set_decimal(key, text);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(certified_bounds(parameters));
+}
+
 void trajectory_hand(benchmark::State& state) {
   const Samples s = trajectory_samples(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(hand_trajectory(kFamily, s.v, s.a_des));
@@ -139,6 +164,8 @@ void trajectory_core(benchmark::State& state) {
 BENCHMARK(sweep_hand)->Arg(201)->Arg(10'000);
 BENCHMARK(sweep_core)->Arg(201)->Arg(10'000);
 BENCHMARK(sweep_certified)->Arg(201)->Arg(10'000);
+BENCHMARK(bounds_certified);
+BENCHMARK(bounds_certified_decimal);
 BENCHMARK(trajectory_hand)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
 BENCHMARK(trajectory_core)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
 

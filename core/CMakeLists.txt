@@ -3,6 +3,7 @@ add_library(accel_core
   src/certified.cpp
   src/decimal_text.cpp
   src/expansion.cpp
+  src/filter.cpp
   src/number_text.cpp
   src/parameters.cpp
   src/trajectory.cpp

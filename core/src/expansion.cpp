@@ -14,74 +14,79 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // 2^1024 that no sum of a few dozen terms can overflow.
 constexpr int kTop = 1000;
 
-// a == hi + lo with hi and lo of at most 26 significant bits (Veltkamp).
-TwoTerms split(double a) {
-  constexpr double kSplitter = 134217729.0;  // 2^27 + 1
-  const double c = kSplitter * a;
-  const double hi = c - (c - a);
-  return {hi, a - hi};
-}
-
-// a * b == hi + lo exactly (Dekker). Called only on frexp mantissas, where
-// |a|, |b| in [0.5, 1) rule out overflow and underflow in every step.
-TwoTerms two_product(double a, double b) {
-  const double p = a * b;
-  const auto [a_hi, a_lo] = split(a);
-  const auto [b_hi, b_lo] = split(b);
-  return {p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo};
-}
-
 // value = 2^-scale * sum(terms): a nonoverlapping expansion, smallest first.
+// Grow-expansion adds at most one component a term, two terms a product.
 struct Expansion {
-  std::vector<double> terms;
+  std::array<double, 2 * kMaxProducts> terms;
+  std::size_t size = 0;
   int scale = 0;
+
+  [[nodiscard]] bool empty() const { return size == 0; }
+  [[nodiscard]] double largest() const { return terms[size - 1]; }
 };
 
 // Shewchuk's GROW-EXPANSION with zero elimination: adds b exactly.
-void grow(std::vector<double>& terms, double b) {
+void grow(Expansion& e, double b) {
   std::size_t kept = 0;
   double sum = b;
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    const auto [s, error] = two_sum(sum, terms[i]);
+  for (std::size_t i = 0; i < e.size; ++i) {
+    const auto [s, error] = two_sum(sum, e.terms[i]);
     sum = s;
-    if (error != 0) terms[kept++] = error;
+    if (error != 0) e.terms[kept++] = error;
   }
-  terms.resize(kept);
-  if (sum != 0) terms.push_back(sum);
+  e.size = kept;
+  if (sum != 0) e.terms[e.size++] = sum;
 }
 
 // Shewchuk's COMPRESS: the same value, with the largest component now within
 // one ulp of the whole sum (the quotient guess relies on that for speed only).
-void compress(std::vector<double>& terms) {
-  if (terms.empty()) return;
-  std::vector<double> large;  // largest first
-  double sum = terms.back();
-  for (std::size_t i = terms.size() - 1; i-- > 0;) {
-    const auto [s, error] = two_sum(sum, terms[i]);
+void compress(Expansion& e) {
+  if (e.empty()) return;
+  std::array<double, 2 * kMaxProducts> large;  // largest first
+  std::size_t count = 0;
+  double sum = e.terms[e.size - 1];
+  for (std::size_t i = e.size - 1; i-- > 0;) {
+    const auto [s, error] = two_sum(sum, e.terms[i]);
     if (error != 0) {
-      large.push_back(s);
+      large[count++] = s;
       sum = error;
     } else {
       sum = s;
     }
   }
-  large.push_back(sum);
-  terms.clear();
-  sum = large.back();
-  for (std::size_t i = large.size() - 1; i-- > 0;) {
+  large[count++] = sum;
+  e.size = 0;
+  sum = large[count - 1];
+  for (std::size_t i = count - 1; i-- > 0;) {
     const auto [s, error] = two_sum(large[i], sum);
-    if (error != 0) terms.push_back(error);
+    if (error != 0) e.terms[e.size++] = error;
     sum = s;
   }
-  terms.push_back(sum);
+  e.terms[e.size++] = sum;
 }
 
-std::optional<Expansion> evaluate(const ProductSum& sum) {
+std::optional<Expansion> evaluate(std::span<const Product> sum) {
+  if (sum.size() > kMaxProducts) return std::nullopt;  // beyond the arrays
+  Expansion out;
+  // Inside the window TwoProduct on the factors themselves is exact, with no
+  // scaling (expansion.hpp).
+  if (within_window(sum)) {
+    for (const auto [x, y] : sum) {
+      if (x == 0 || y == 0) continue;
+      const auto [hi, lo] = two_product(x, y);
+      grow(out, hi);
+      if (lo != 0) grow(out, lo);
+    }
+    compress(out);
+    return out;
+  }
+
   struct Part {
     TwoTerms mantissa_product;
     int exponent;
   };
-  std::vector<Part> parts;
+  std::array<Part, kMaxProducts> parts;
+  std::size_t count = 0;
   int top = INT_MIN;
   for (const auto [x, y] : sum) {
     if (x == 0 || y == 0) continue;
@@ -89,38 +94,38 @@ std::optional<Expansion> evaluate(const ProductSum& sum) {
     int ey = 0;
     const double mx = std::frexp(x, &ex);
     const double my = std::frexp(y, &ey);
-    parts.push_back({two_product(mx, my), ex + ey});
+    parts[count++] = {two_product(mx, my), ex + ey};
     top = std::max(top, ex + ey);
   }
-  Expansion out;
-  if (parts.empty()) return out;
+  if (count == 0) return out;
   out.scale = kTop - top;
-  for (const Part& part : parts) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const Part& part = parts[i];
     const int shift = part.exponent + out.scale;
     for (const double term : {part.mantissa_product.hi, part.mantissa_product.lo}) {
       if (term == 0) continue;
       const double scaled = std::ldexp(term, shift);
       // Scaling up is exact; scaling down is exact iff it survives the trip back.
       if (std::ldexp(scaled, -shift) != term) return std::nullopt;
-      grow(out.terms, scaled);
+      grow(out, scaled);
     }
   }
-  compress(out.terms);
+  compress(out);
   return out;
 }
 
 int sign_of(const Expansion& e) {
-  if (e.terms.empty()) return 0;
-  return e.terms.back() > 0 ? 1 : -1;
+  if (e.empty()) return 0;
+  return e.largest() > 0 ? 1 : -1;
 }
 
 // A first guess for n/d from the leading components, within a few ulps.
 double guess_quotient(const Expansion& n, const Expansion& d) {
-  if (n.terms.empty()) return 0;
+  if (n.empty()) return 0;
   int en = 0;
   int ed = 0;
-  const double fn = std::frexp(n.terms.back(), &en);
-  const double fd = std::frexp(d.terms.back(), &ed);
+  const double fn = std::frexp(n.largest(), &en);
+  const double fd = std::frexp(d.largest(), &ed);
   return std::clamp(std::ldexp(fn / fd, (en - n.scale) - (ed - d.scale)), -kMax, kMax);
 }
 
@@ -129,27 +134,36 @@ double next_down(double x) { return std::nextafter(x, -kInf); }
 
 }  // namespace
 
-std::optional<int> sign(const ProductSum& sum) {
+std::optional<DoubleSum<2 * kMaxProducts>> components_of(std::span<const Product> sum) {
+  if (!within_window(sum)) return std::nullopt;
+  const auto e = evaluate(sum);  // inside the window only too many terms fail
+  if (!e) return std::nullopt;
+  return DoubleSum<2 * kMaxProducts>(e->terms, e->size);
+}
+
+std::optional<int> sign_of(std::span<const Product> sum) {
   const auto e = evaluate(sum);
   if (!e) return std::nullopt;
   return sign_of(*e);
 }
 
-std::optional<double> floor_quotient(const ProductSum& n, const DoubleSum& d) {
+std::optional<double> floor_of_quotient(std::span<const Product> n, std::span<const double> d) {
+  if (n.size() + d.size() > kMaxProducts) return std::nullopt;  // beyond the arrays
   const auto numerator = evaluate(n);
-  ProductSum d_products;
-  for (const double term : d) d_products.push_back({term, 1});
-  const auto denominator = evaluate(d_products);
+  std::array<Product, kMaxProducts> products;
+  std::size_t count = 0;
+  for (const double term : d) products[count++] = {term, 1};
+  const auto denominator = evaluate({products.data(), count});
   if (!numerator || !denominator) return std::nullopt;
-  if (numerator->terms.empty()) return 0.0;
+  if (numerator->empty()) return 0.0;
 
   // sign(n - q d): since d > 0, >= 0 exactly when q <= n/d.
-  ProductSum remainder = n;
-  const std::size_t fixed = remainder.size();
+  std::copy(n.begin(), n.end(), products.begin());
+  count = n.size();
   const auto remainder_sign = [&](double q) {
-    remainder.resize(fixed);
-    for (const double term : d) remainder.push_back({-q, term});
-    return sign(remainder);
+    std::size_t size = count;
+    for (const double term : d) products[size++] = {-q, term};
+    return sign_of(std::span<const Product>{products.data(), size});
   };
 
   double q = guess_quotient(*numerator, *denominator);
@@ -169,10 +183,12 @@ std::optional<double> floor_quotient(const ProductSum& n, const DoubleSum& d) {
   return q + 0.0;
 }
 
-std::optional<double> ceil_quotient(const ProductSum& n, const DoubleSum& d) {
-  ProductSum negated = n;
-  for (Product& p : negated) p.x = -p.x;
-  const auto q = floor_quotient(negated, d);
+std::optional<double> ceil_of_quotient(std::span<const Product> n, std::span<const double> d) {
+  if (n.size() > kMaxProducts) return std::nullopt;  // beyond the array
+  std::array<Product, kMaxProducts> negated;
+  std::size_t count = 0;
+  for (const auto [x, y] : n) negated[count++] = {-x, y};
+  const auto q = floor_of_quotient({negated.data(), count}, d);
   if (!q) return std::nullopt;
   return 0.0 - *q;
 }

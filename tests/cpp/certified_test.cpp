@@ -197,6 +197,117 @@ TEST(CertifiedEdges, BeyondTheRangeStillEncloses) {
   EXPECT_EQ(violation(q), "");
 }
 
+// The floating-point filter (core/src/filter.hpp) decides most signs and
+// quotients; these cases sit on its edges, where it must decide exactly or
+// decline to the exact path, and each is checked against the rational
+// reference (tightest too wherever the core claims it).
+
+TEST(CertifiedFilterEdges, RemaindersOfExactlyZero) {
+  // N/J exactly a double: each candidate's remainder n - q J is zero.
+  for (const double torque : {3.0, -3.0, 0.375, 0x1.8p-400, -0x1.8p400}) {
+    const ParameterSet p = ranges({0.75, 1.5}, {0, 0}, {0, 0}, 1, torque);
+    const CertifiedBounds b = certified(p);
+    EXPECT_EQ(b.acceleration.lo, torque > 0 ? torque / 1.5 : torque / 0.75) << torque;
+    EXPECT_EQ(b.acceleration.hi, torque > 0 ? torque / 0.75 : torque / 1.5) << torque;
+    for (const auto& c : b.candidates) EXPECT_EQ(c.acceleration.lo, c.acceleration.hi) << torque;
+    EXPECT_TRUE(b.tightest);
+    EXPECT_EQ(violation(p), "") << torque;
+  }
+  // A point box: a = a_des exactly, and the worst error's numerator
+  // N - a_des J (the quotient with a shift) is exactly zero.
+  for (const double a_des : {0.7, -1e-3, 0x1.fffffffffffffp-3, 3.0}) {
+    ParameterSet p = lesson(a_des);
+    p.j_hat = 0.3;
+    p.r_j = p.r_b = p.d_max = 0;
+    const CertifiedBounds b = certified(p);
+    EXPECT_EQ(b.acceleration.lo, a_des);
+    EXPECT_EQ(b.acceleration.hi, a_des);
+    EXPECT_EQ(*b.worst_error, 0);
+    EXPECT_TRUE(b.tightest);
+    EXPECT_EQ(violation(p), "") << a_des;
+  }
+  // Dyadic boxes, where exact quotients are common: ends one step apart.
+  for (int k = 1; k <= 64; ++k) {
+    const ParameterSet p = ranges({0.25 * k, 0.25 * k + 0.5}, {0.5, 0.75}, {-0.25 * k, 0.125},
+                                  k % 2 ? 2.0 : -0.5, 0.125 * k);
+    EXPECT_EQ(violation(p), "") << k;
+    EXPECT_TRUE(certified(p).tightest) << k;
+  }
+}
+
+TEST(CertifiedFilterEdges, ResultsAroundTheSmallestNormalAndBelow) {
+  // a = torque / (3 2^520): around 2^-1022 and down through the subnormals
+  // to below 2^-1074, where the quotients leave the filter's window.
+  const double j = std::ldexp(3.0, 520);
+  for (int exponent = -495; exponent >= -560; exponent -= 5) {
+    for (const double m : {1.0, 1 + 0x1p-52, 1.5, 2 - 0x1p-52}) {
+      for (const double sign : {1.0, -1.0}) {
+        const double torque = sign * std::ldexp(m, exponent);
+        const ParameterSet p = ranges({j, j}, {0, 0}, {0, 0}, 0, torque);
+        EXPECT_EQ(violation(p), "") << torque;
+      }
+    }
+  }
+  // The smallest normal itself, exactly (j a power of two), and its neighbours.
+  const double power = std::ldexp(1.0, 522);
+  for (const double torque : {0x1p-500, std::nextafter(0x1p-500, 0.0), 0x1.0000000000001p-500}) {
+    const CertifiedBounds b = certified(ranges({power, power}, {0, 0}, {0, 0}, 0, torque));
+    EXPECT_TRUE(ref::is_floor(b.acceleration.lo, mpq_class(torque) / mpq_class(power)));
+    EXPECT_TRUE(ref::is_ceil(b.acceleration.hi, mpq_class(torque) / mpq_class(power)));
+  }
+}
+
+TEST(CertifiedFilterEdges, ProductsAndQuotientsAtTheWindowsEdges) {
+  // The filter works inside [2^-900, 2^900] (factors and products) and
+  // trusts products of inputs inside [2^-450, 2^450]; these straddle both.
+  const auto full = [](int exponent) { return std::ldexp(1 + 0x1p-52, exponent); };
+  for (const int e : {-452, -451, -450, -449, 449, 450, 451}) {
+    ParameterSet p = lesson(full(e));
+    p.j_hat = full(e);
+    p.r_j = full(e - 2);
+    p.b_hat = 0.2;
+    EXPECT_EQ(violation(p), "") << e;
+    EXPECT_EQ(violation(ranges({full(e), full(e + 1)}, {0, 0.25}, {-full(-e), full(-e)}, full(e),
+                               full(-e))),
+              "")
+        << e;
+  }
+  // Quotients of 2^899 and 2^901, 2^-899 and 2^-901.
+  for (const int e : {-901, -900, -899, 899, 900, 901}) {
+    const double j = full(e > 0 ? -450 : 450);
+    const double torque = full(e > 0 ? e - 450 : e + 450);
+    EXPECT_EQ(violation(ranges({j, 3 * j}, {0, 0}, {-torque / 4, 0}, 0, torque)), "") << e;
+  }
+  // A request far outside the window, so that the worst error's shift is.
+  for (const int e : {-1000, -600, 600, 1000}) {
+    ParameterSet p = lesson(full(e));
+    EXPECT_EQ(violation(p), "") << e;
+  }
+}
+
+TEST(CertifiedFilterEdges, NearlyCancellingNumerators) {
+  // The lesson's band kinks at a_des = +-0.3, where N_max or N_min is zero
+  // in real arithmetic: the doubles around them leave N a few ulps of its
+  // terms or less, where the filter rebuilds the numerator exactly.
+  for (const double kink : {0.3, -0.3}) {
+    double a_des = kink;
+    for (int i = 0; i < 8; ++i) a_des = std::nextafter(a_des, -kInf);
+    for (int i = 0; i < 16; ++i, a_des = std::nextafter(a_des, kInf)) {
+      EXPECT_EQ(violation(lesson(a_des)), "") << a_des;
+      EXPECT_TRUE(certified(lesson(a_des)).tightest) << a_des;
+    }
+  }
+  // Torques that cancel B v + d to within an ulp, and exactly.
+  for (const double velocity : {1.0, 0.7, -3.1}) {
+    const double offset = 0.45 * velocity + 0.1;
+    for (const double torque : {offset, std::nextafter(offset, 0.0), std::nextafter(offset, 9.0)}) {
+      const ParameterSet p = ranges({0.8, 1.2}, {0.45, 0.45}, {-0.1, -0.1}, velocity, torque);
+      EXPECT_EQ(violation(p), "") << velocity << " " << torque;
+      EXPECT_TRUE(certified(p).tightest);
+    }
+  }
+}
+
 // Random cases in families that stress different parts of the argument.
 enum class Regime { lesson, dyadic, random, wide, cancelling, extreme };
 
@@ -448,6 +559,50 @@ TEST(CertifiedSweep, EachPointIsTheCertifiedBound) {
     EXPECT_EQ(band.value().a_min[i], b.acceleration.lo);
     EXPECT_EQ(band.value().a_max[i], b.acceleration.hi);
     EXPECT_EQ(violation(p), "");
+  }
+  // The page's inputs are decimal intervals: there too each point is the
+  // bound at its request, kinks included (the band holds them).
+  IntervalParameterSet typed;
+  for (const auto& [key, text] : {std::pair{"jHat", "1.2"},
+                                  {"bHat", "0.2"},
+                                  {"rJ", "0.3"},
+                                  {"rB", "0.1"},
+                                  {"dMax", "0.2"},
+                                  {"v", "0.7"}}) {
+    ASSERT_FALSE(typed.set_decimal(key, text).has_value());
+  }
+  const auto typed_band = certified_sweep_band(typed, {-2, 2, 41});
+  ASSERT_TRUE(typed_band.ok()) << typed_band.error();
+  EXPECT_GT(typed_band.value().a_des.size(), 41u);  // the kinks
+  for (std::size_t i = 0; i < typed_band.value().a_des.size(); ++i) {
+    IntervalParameterSet at = typed;
+    at.set("aDes", typed_band.value().a_des[i]);
+    const auto b = certified_bounds(at);
+    ASSERT_TRUE(b.ok()) << b.error();
+    EXPECT_EQ(typed_band.value().a_min[i], b.value().acceleration.lo) << i;
+    EXPECT_EQ(typed_band.value().a_max[i], b.value().acceleration.hi) << i;
+  }
+  // A box of moderate magnitudes swept to a subnormal request (found by the
+  // fuzzer): the products with a_des leave the range where the box's own
+  // products need no checks, at that request only.
+  ParameterSet moderate = ranges({0x1.4d4d4d4d4d4d4p+334, 0x1.4d4d4d4d8d4d4p+335},
+                                 {0x1.4d4d4d4d4d4d4p+334, 0x1.4d4d4d4d4d4d4p+335},
+                                 {-0x1.4d4d4d4d4d4d4p+334, 0}, -0x1.4d4d4d4d4d4d4p+334, 0);
+  moderate.j_hat = 0x1.b27d4d4p-333;
+  moderate.b_hat = 0x1.4d42b2b2b2b2bp+334;
+  moderate.torque.reset();
+  for (const double to : {0x0.0d4d4d4d4d4d4p-1022, 0x1p-1074, 1e-300, 1e300}) {
+    const auto swept =
+        certified_sweep_band(IntervalParameterSet::points(moderate), {-0x1.4d4dp+334, to, 5});
+    ASSERT_TRUE(swept.ok()) << swept.error();
+    for (std::size_t i = 0; i < swept.value().a_des.size(); ++i) {
+      ParameterSet at = moderate;
+      at.a_des = swept.value().a_des[i];
+      const CertifiedBounds b = certified(at);
+      EXPECT_EQ(swept.value().a_min[i], b.acceleration.lo) << to << " " << i;
+      EXPECT_EQ(swept.value().a_max[i], b.acceleration.hi) << to << " " << i;
+      EXPECT_EQ(violation(at), "") << to << " " << i;
+    }
   }
   IntervalParameterSet with_torque = IntervalParameterSet::points(lesson(0));
   with_torque.set("torque", 1.0);

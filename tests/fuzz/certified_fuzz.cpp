@@ -1,11 +1,14 @@
 // libFuzzer target (scripts/fuzz.sh): arbitrary bytes as doubles for a
 // parameter set, or as a decimal text. A certified bound must enclose the
-// exact rational answer, and be tightest where it claims to be; a decimal
-// interval must be the tightest around the decimal. Any violation aborts.
+// exact rational answer, and be tightest where it claims to be; a certified
+// band's points must be those bounds; a decimal interval must be the
+// tightest around the decimal. Any violation aborts.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <string_view>
 
 #include "../cpp/exact_reference.hpp"
@@ -39,7 +42,8 @@ class Bytes {
   std::size_t size_;
 };
 
-void check_bounds(bool half_widths, bool nominal, Bytes bytes) {
+// A box and a velocity from the bytes, without the command.
+accel::ParameterSet box_of(bool half_widths, Bytes& bytes) {
   accel::ParameterSet p;
   // Magnitudes where the rules need them, so that most inputs are accepted.
   const auto positive = [&] { return std::fabs(bytes.next()); };
@@ -58,6 +62,11 @@ void check_bounds(bool half_widths, bool nominal, Bytes bytes) {
     p.d_max = *p.d_min + positive();
   }
   p.velocity = bytes.next();
+  return p;
+}
+
+void check_bounds(bool half_widths, bool nominal, Bytes bytes) {
+  accel::ParameterSet p = box_of(half_widths, bytes);
   (nominal ? p.a_des : p.torque) = bytes.next();
 
   const auto result = certified_bounds(accel::IntervalParameterSet::points(p));
@@ -65,6 +74,31 @@ void check_bounds(bool half_widths, bool nominal, Bytes bytes) {
   const auto wrong =
       ref::violation(result.value(), ref::exact_bounds(ref::exact_parameters(p)), true);
   if (!wrong.empty()) fail(wrong);
+}
+
+// Each point of a certified band is certified_bounds at its request, bit for
+// bit (zeros' signs included).
+void check_band(bool half_widths, Bytes bytes) {
+  accel::ParameterSet p = box_of(half_widths, bytes);
+  const double from = bytes.next();
+  const double to = bytes.next();
+  const double count = bytes.next();  // 2 to 41 points
+  const int points =
+      2 + (std::isfinite(count) ? static_cast<int>(std::fmod(std::fabs(count), 40)) : 0);
+  const auto band =
+      certified_sweep_band(accel::IntervalParameterSet::points(p), {from, to, points});
+  if (!band.ok()) return;
+  const auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  const accel::Band& b = band.value();
+  for (std::size_t i = 0; i < b.a_des.size(); ++i) {
+    p.a_des = b.a_des[i];
+    const auto at = certified_bounds(accel::IntervalParameterSet::points(p));
+    if (!at.ok()) fail("a band point's request is rejected: " + at.error());
+    if (!same(at.value().acceleration.lo, b.a_min[i]) ||
+        !same(at.value().acceleration.hi, b.a_max[i])) {
+      fail("band point " + std::to_string(i) + " differs from certified_bounds at its request");
+    }
+  }
 }
 
 void check_decimal(std::string_view text) {
@@ -86,6 +120,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t mode = data[0];
   if (mode & 4) {
     check_decimal({reinterpret_cast<const char*>(data + 1), size - 1});
+  } else if (mode & 8) {
+    check_band(mode & 1, Bytes(data + 1, size - 1));
   } else {
     check_bounds(mode & 1, mode & 2, Bytes(data + 1, size - 1));
   }

@@ -25,6 +25,14 @@
 //  - The worst error max(a_max - a_des, a_des - a_min) is the largest of
 //    ceil((N_max - a_des J)/J) and ceil((a_des J - N_min)/J) for J = J_min,
 //    J_max: again exact quotients of product sums.
+//  - Speed: a floating-point filter (core/src/filter.hpp, with its proof)
+//    decides nearly every comparison and remainder sign from plain and
+//    compensated double sums with rigorous error bounds, and the exact
+//    expansions decide the rest. The filter answers only where the exact
+//    path would, and then the same, so the results are the exact path's bit
+//    for bit. Nothing allocates. A band evaluates the terms of W v, which do
+//    not depend on the request, once, and each point exactly as
+//    certified_bounds does.
 //
 // Range where `tightest` is guaranteed: every nonzero input, and every nonzero
 // exact value that is rounded (torque, numerator and candidate endpoints, the
@@ -69,6 +77,9 @@ class IntervalParameterSet {
   // False for an unknown key. value.lo <= value.hi is checked on use.
   bool set(std::string_view key, Interval value);
   bool set(std::string_view key, double value) { return set(key, Interval{value, value}); }
+  // The tightest interval of doubles around the decimal text (decimal_text.hpp);
+  // the error names the key.
+  std::optional<InputError> set_decimal(std::string_view key, std::string_view text);
 
   // Every parameter at its lower (upper) end.
   [[nodiscard]] const ParameterSet& lower() const { return lower_; }
@@ -88,7 +99,15 @@ struct CertifiedCandidate {
   bool attains_max;
 };
 
+// The model box's hull over the inputs, each end rounded outward.
+struct CertifiedBox {
+  Interval inertia;
+  Interval damping;
+  Interval disturbance;
+};
+
 struct CertifiedBounds {
+  CertifiedBox box;
   Interval torque;
   Interval numerator;
   std::array<CertifiedCandidate, 4> candidates;  // same order as AccelerationBounds
@@ -103,7 +122,9 @@ Result<CertifiedBounds> certified_bounds(const IntervalParameterSet& parameters)
 // parameters without aDes or torque; the sweep sets aDes). Since a_max is a
 // maximum of functions linear in a_des it is convex, and a_min concave, so
 // straight lines between the points still enclose the band in between. The
-// requests are those of the plain band; `selected` is left empty.
-Result<Band> certified_sweep_band(const IntervalParameterSet& parameters, const SweepRange& range);
+// requests, `nominal` and `selected` are those of the plain band at the
+// parameters' lower ends (a model's line is a value, not a bound).
+Result<Band> certified_sweep_band(const IntervalParameterSet& parameters, const SweepRange& range,
+                                  const std::optional<JointModel>& selected = std::nullopt);
 
 }  // namespace accel
