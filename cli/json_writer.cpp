@@ -1,5 +1,6 @@
 #include "json_writer.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "accel/number_text.hpp"
@@ -38,7 +39,15 @@ JsonWriter& JsonWriter::key(std::string_view name) {
 
 JsonWriter& JsonWriter::number(double value) {
   separate();
-  out_ += shortest_text(value);
+  // JSON has no infinity; 1e999 overflows to it in JSON.parse and Python's
+  // json, and a NaN (which no bound should give) becomes null as in JSON.stringify.
+  if (std::isinf(value)) {
+    out_ += value > 0 ? "1e999" : "-1e999";
+  } else if (std::isnan(value)) {
+    out_ += "null";
+  } else {
+    out_ += shortest_text(value);
+  }
   return *this;
 }
 

@@ -1,4 +1,5 @@
-// Compact JSON text with numbers in shortest round-trip form.
+// Compact JSON text with numbers in shortest round-trip form (an infinity as
+// 1e999 or -1e999, which JSON readers take back as infinity).
 #pragma once
 
 #include <string>

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "accel/certified.hpp"
 #include "accel/parameters.hpp"
 #include "batch.hpp"
 #include "number.hpp"
@@ -20,7 +21,8 @@ using namespace accel;
 
 constexpr const char* kUsage = R"(Usage:
   accel-bounds [box] [state] [--actual-j X --actual-b X --actual-d X | --s-j X --s-b X --s-d X] [--json]
-  accel-bounds --batch        JSON Lines on stdin -> one JSON line per input line on stdout
+  accel-bounds --certified [box] [state] [--json]   bounds that contain the exact real values
+  accel-bounds [--certified] --batch   JSON Lines on stdin -> one JSON line per input line on stdout
   accel-bounds --trajectory FILE [box]   CSV samples v,a_des -> their bounds as CSV (FILE - is stdin)
   accel-bounds --example      the lesson's Python example output
   accel-bounds --help
@@ -42,10 +44,21 @@ Selected actual model:
   --s-j X --s-b X --s-d X                  a relative position in the box, each in [-1, 1]
 Output:
   --json                     one JSON object instead of the readable report
+  --certified                certified bounds: every value X, and every default, is the
+                             exact decimal typed (--r-j 0.2 is the real 0.2), and each
+                             interval printed contains the exact value for those inputs,
+                             rounded outward (to 6 decimals in the report, to a full double
+                             in JSON, where an infinity is 1e999). It bounds the box only:
+                             no selected model, --trajectory or --example.
 
 --batch lines use the keys jHat, bHat, rJ, rB, dMax (or jMin, jMax, bMin, bMax,
 dMin, dMax), v, and aDes or torque; the answer is {"torque", "numerator",
-"acceleration", "worstError"} or {"error": "..."}.
+"acceleration", "worstError"} or {"error": "..."}. A line with "certified": true
+is answered with certified bounds, and its values may be numbers (that double
+exactly) or decimal strings ("0.2", the real 0.2): {"torque": [lo, hi],
+"numerator", "acceleration", "worstError" (an upper bound), "tightest" (whether
+each end is the nearest double)}. After --certified --batch every line is,
+unless it says "certified": false.
 
 --trajectory reads CSV: the header v,a_des, then one sample a line. It writes
 v,a_des,torque,a_min,a_max,worst_error for every sample, under the nominal
@@ -69,10 +82,15 @@ std::string flag_for(std::string_view key) {
   return flag;
 }
 
+// The parameters given, by API key, as the text typed: plain mode reads it
+// as the nearest double, certified mode as the exact decimal.
+using ParameterTexts = std::map<std::string_view, std::string>;
+
 struct Options {
-  ParameterSet parameters;
+  ParameterTexts parameters;
   std::map<std::string, double> selection;  // --actual-* or --s-*
   bool json = false;
+  bool certified = false;
   std::optional<std::string> trajectory;  // the CSV file, - for stdin
 };
 
@@ -81,19 +99,44 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
-// The lesson's default case; a flag of the other box form or --torque
-// replaces the defaults it conflicts with.
-ParameterSet with_defaults(ParameterSet given) {
-  ParameterSet p = given;
-  const bool ranges = given.j_min || given.j_max || given.b_min || given.b_max || given.d_min;
-  if (!p.j_hat) p.j_hat = 1.0;
-  if (!p.b_hat) p.b_hat = 0.2;
-  if (!ranges && !p.r_j) p.r_j = 0.2;
-  if (!ranges && !p.r_b) p.r_b = 0.1;
-  if (!ranges && !p.d_max) p.d_max = 0.2;
-  if (!p.velocity) p.velocity = 1.0;
-  if (!p.a_des && !p.torque) p.a_des = 1.0;
-  return p;
+// The lesson's default case, as text so that both modes read the defaults as
+// they read a flag; a flag of the other box form or --torque replaces the
+// defaults it conflicts with.
+ParameterTexts with_defaults(ParameterTexts given) {
+  const auto has = [&](std::string_view key) { return given.count(key) > 0; };
+  const bool ranges = has("jMin") || has("jMax") || has("bMin") || has("bMax") || has("dMin");
+  given.try_emplace("jHat", "1");
+  given.try_emplace("bHat", "0.2");
+  if (!ranges) {
+    given.try_emplace("rJ", "0.2");
+    given.try_emplace("rB", "0.1");
+    given.try_emplace("dMax", "0.2");
+  }
+  given.try_emplace("v", "1");
+  if (!has("torque")) given.try_emplace("aDes", "1");
+  return given;
+}
+
+Result<ParameterSet> plain_parameters(const ParameterTexts& texts) {
+  ParameterSet parameters;
+  for (const auto& [key, text] : texts) {
+    const auto value = cli::number(text);
+    if (!value) {
+      std::string message = flag_for(key);
+      message.append(" expects a number, got '").append(text).append("'");
+      return InputError{message};
+    }
+    parameters.*parameter_field(key) = *value;
+  }
+  return parameters;
+}
+
+Result<IntervalParameterSet> certified_parameters(const ParameterTexts& texts) {
+  IntervalParameterSet parameters;
+  for (const auto& [key, text] : texts) {
+    if (auto error = parameters.set_decimal(key, text)) return *error;
+  }
+  return parameters;
 }
 
 Result<std::optional<JointModel>> selected_model(const Options& options,
@@ -116,7 +159,9 @@ Result<std::optional<JointModel>> selected_model(const Options& options,
 }
 
 int run_single(const Options& options) {
-  const auto c = resolve_case(with_defaults(options.parameters));
+  const auto parameters = plain_parameters(with_defaults(options.parameters));
+  if (!parameters.ok()) return usage_error(parameters.error());
+  const auto c = resolve_case(parameters.value());
   if (!c.ok()) return usage_error(c.error());
   const auto bounds = acceleration_bounds(c.value().family, c.value().command);
   if (!bounds.ok()) return usage_error(bounds.error());
@@ -135,12 +180,40 @@ int run_single(const Options& options) {
   return 0;
 }
 
+// Certified mode bounds the box, so a single model is no part of it.
+int run_certified(const Options& options) {
+  if (!options.selection.empty()) {
+    return usage_error(
+        "--certified bounds the whole box; a selected model (--actual-*, --s-*) is not part of "
+        "it");
+  }
+  const auto parameters = certified_parameters(with_defaults(options.parameters));
+  if (!parameters.ok()) return usage_error(parameters.error());
+  const auto bounds = certified_bounds(parameters.value());
+  if (!bounds.ok()) return usage_error(bounds.error());
+  std::string out;
+  if (options.json) {
+    out = cli::json_report(bounds.value());
+    out += '\n';
+  } else {
+    out = cli::human_report(parameters.value(), bounds.value());
+  }
+  std::fputs(out.c_str(), stdout);
+  return 0;
+}
+
 int run_trajectory(const Options& options) {
-  const ParameterSet& given = options.parameters;
-  if (given.velocity || given.a_des || given.torque || !options.selection.empty() || options.json) {
+  const auto given = [&](std::string_view key) { return options.parameters.count(key) > 0; };
+  if (options.certified) {
+    return usage_error("--trajectory has no certified mode: its bounds are the plain ones");
+  }
+  if (given("v") || given("aDes") || given("torque") || !options.selection.empty() ||
+      options.json) {
     return usage_error("--trajectory takes only the box options: v and a_des come from the file");
   }
-  const auto family = resolve_family(with_defaults(given));
+  const auto parameters = plain_parameters(with_defaults(options.parameters));
+  if (!parameters.ok()) return usage_error(parameters.error());
+  const auto family = resolve_family(parameters.value());
   if (!family.ok()) return usage_error(family.error());
   const std::string& path = *options.trajectory;
   std::FILE* in = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
@@ -156,6 +229,9 @@ int run_trajectory(const Options& options) {
 
 int main(int argc, char** argv) {
   Options options;
+  // --batch and --example take no options but --certified (--batch only),
+  // which may come before or after them.
+  std::optional<std::string_view> alone;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -163,13 +239,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (arg == "--example" || arg == "--batch") {
-      if (argc != 2) return usage_error(std::string(arg) + " takes no other options");
-      if (arg == "--example") {
-        std::fputs(cli::seed_example_output().c_str(), stdout);
-      } else {
-        cli::run_batch(stdin, stdout);
-      }
-      return 0;
+      alone = arg;
+      continue;
+    }
+    if (arg == "--certified") {
+      options.certified = true;
+      continue;
     }
     if (arg == "--json") {
       options.json = true;
@@ -180,27 +255,43 @@ int main(int argc, char** argv) {
       options.trajectory = argv[++i];
       continue;
     }
-    std::optional<double> ParameterSet::*field = nullptr;
+    std::optional<std::string_view> key;
     for (const auto& name : parameter_names()) {
-      if (flag_for(name.key) == arg) field = name.field;
+      if (flag_for(name.key) == arg) key = name.key;
     }
     const bool selection = arg.rfind("--actual-", 0) == 0 || arg.rfind("--s-", 0) == 0;
     const bool known_selection = arg == "--actual-j" || arg == "--actual-b" ||
                                  arg == "--actual-d" || arg == "--s-j" || arg == "--s-b" ||
                                  arg == "--s-d";
-    if (!field && !(selection && known_selection)) {
+    if (!key && !(selection && known_selection)) {
       return usage_error("unknown option " + std::string(arg));
     }
     if (i + 1 >= argc) return usage_error(std::string(arg) + " expects a number");
-    const auto value = cli::number(argv[++i]);
+    const char* text = argv[++i];
+    if (key) {
+      options.parameters[*key] = text;
+      continue;
+    }
+    const auto value = cli::number(text);
     if (!value) {
-      return usage_error(std::string(arg) + " expects a number, got '" + argv[i] + "'");
+      return usage_error(std::string(arg) + " expects a number, got '" + text + "'");
     }
-    if (field) {
-      options.parameters.*field = *value;
-    } else {
-      options.selection[std::string(arg)] = *value;
-    }
+    options.selection[std::string(arg)] = *value;
   }
-  return options.trajectory ? run_trajectory(options) : run_single(options);
+  if (alone) {
+    const bool batch = *alone == "--batch";
+    if (argc != 2 + (batch && options.certified ? 1 : 0)) {
+      std::string message(*alone);
+      return usage_error(
+          message.append(" takes no other options").append(batch ? " but --certified" : ""));
+    }
+    if (batch) {
+      cli::run_batch(stdin, stdout, options.certified);
+    } else {
+      std::fputs(cli::seed_example_output().c_str(), stdout);
+    }
+    return 0;
+  }
+  if (options.trajectory) return run_trajectory(options);
+  return options.certified ? run_certified(options) : run_single(options);
 }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "accel/decimal_text.hpp"
 #include "json_writer.hpp"
 
 namespace accel::cli {
@@ -23,6 +24,9 @@ std::string range(Interval value) {
   return text;
 }
 
+// Six decimals too, but a certified interval must still contain the truth.
+std::string outward(Interval value) { return format_outward(value, 6); }
+
 const char* end_name(End end) { return end == End::min ? "min" : "max"; }
 
 std::string outside_parameters(const BoxMembership& inside) {
@@ -34,12 +38,84 @@ std::string outside_parameters(const BoxMembership& inside) {
   return names;
 }
 
+// The report's lines that read alike in both modes, given their values as text.
+std::string family_line(const std::string& inertia, const std::string& damping,
+                        const std::string& disturbance) {
+  std::string line = "Model family: J in ";
+  line.append(inertia).append(" kg·m², B in ").append(damping);
+  line.append(" N·m·s/rad, d in ").append(disturbance).append(" N·m\n");
+  return line;
+}
+
+// `value` is " = x" (plain) or " in [lo, hi]" (certified).
+std::string candidate_line(End numerator, End inertia, const std::string& value, bool attains_min,
+                           bool attains_max) {
+  std::string line = "  N_";
+  line.append(end_name(numerator)).append("/J_").append(end_name(inertia)).append(value);
+  if (attains_min) line += "  <- a_min";
+  if (attains_max) line += "  <- a_max";
+  line += "\n";
+  return line;
+}
+
+std::string numerator_line(const std::string& numerator) {
+  std::string line = "Numerator range: N = tau - B v + d in ";
+  return line.append(numerator).append(" N·m\n");
+}
+
+std::string acceleration_line(const std::string& acceleration) {
+  std::string line = "Acceleration range: a in ";
+  return line.append(acceleration).append(" rad/s²\n");
+}
+
+// A plain value is one number, a certified one an interval around the truth.
+void write_value(JsonWriter& json, double value) { json.number(value); }
+void write_value(JsonWriter& json, Interval value) { json.interval(value); }
+
 // The fields shared by the full JSON report and the --batch line.
-void write_summary(JsonWriter& json, const AccelerationBounds& bounds) {
-  json.key("torque").number(bounds.torque);
+template <class Bounds>
+void write_summary(JsonWriter& json, const Bounds& bounds) {
+  write_value(json.key("torque"), bounds.torque);
   json.key("numerator").interval(bounds.numerator);
   json.key("acceleration").interval(bounds.acceleration);
   if (bounds.worst_error) json.key("worstError").number(*bounds.worst_error);
+}
+
+void write_summary(JsonWriter& json, const CertifiedBounds& bounds) {
+  write_summary<CertifiedBounds>(json, bounds);
+  json.key("tightest").boolean(bounds.tightest);
+}
+
+template <class Candidates>
+void write_candidates(JsonWriter& json, const Candidates& candidates) {
+  json.key("candidates").begin_array();
+  for (const auto& candidate : candidates) {
+    json.begin_object();
+    json.key("numerator").text(end_name(candidate.numerator));
+    json.key("inertia").text(end_name(candidate.inertia));
+    write_value(json.key("acceleration"), candidate.acceleration);
+    json.key("attainsMin").boolean(candidate.attains_min);
+    json.key("attainsMax").boolean(candidate.attains_max);
+    json.end_object();
+  }
+  json.end_array();
+}
+
+void write_box(JsonWriter& json, Interval inertia, Interval damping, Interval disturbance) {
+  json.key("box").begin_object();
+  json.key("inertia").interval(inertia);
+  json.key("damping").interval(damping);
+  json.key("disturbance").interval(disturbance);
+  json.end_object();
+}
+
+template <class Bounds>
+std::string summary_line(const Bounds& bounds) {
+  JsonWriter json;
+  json.begin_object();
+  write_summary(json, bounds);
+  json.end_object();
+  return json.str();
 }
 
 }  // namespace
@@ -47,9 +123,7 @@ void write_summary(JsonWriter& json, const AccelerationBounds& bounds) {
 std::string human_report(const Case& c, const AccelerationBounds& bounds,
                          const std::optional<SelectedModel>& selected) {
   const ModelFamily& f = c.family;
-  std::string out;
-  out += "Model family: J in " + range(f.inertia) + " kg·m², B in " + range(f.damping) +
-         " N·m·s/rad, d in " + range(f.disturbance) + " N·m\n";
+  std::string out = family_line(range(f.inertia), range(f.damping), range(f.disturbance));
   out += "State: v = " + six(c.command.velocity) + " rad/s";
   if (c.command.a_des) {
     out += ", a_des = " + six(*c.command.a_des) + " rad/s²\n";
@@ -57,16 +131,14 @@ std::string human_report(const Case& c, const AccelerationBounds& bounds,
   } else {
     out += "\nApplied torque: tau = " + six(bounds.torque) + " N·m\n";
   }
-  out += "Numerator range: N = tau - B v + d in " + range(bounds.numerator) + " N·m\n";
+  out += numerator_line(range(bounds.numerator));
   out += "Candidates N/J:\n";
   for (const Candidate& candidate : bounds.candidates) {
-    out += std::string("  N_") + end_name(candidate.numerator) + "/J_" +
-           end_name(candidate.inertia) + " = " + six(candidate.acceleration);
-    if (candidate.attains_min) out += "  <- a_min";
-    if (candidate.attains_max) out += "  <- a_max";
-    out += "\n";
+    out +=
+        candidate_line(candidate.numerator, candidate.inertia, " = " + six(candidate.acceleration),
+                       candidate.attains_min, candidate.attains_max);
   }
-  out += "Acceleration range: a in " + range(bounds.acceleration) + " rad/s²\n";
+  out += acceleration_line(range(bounds.acceleration));
   if (bounds.worst_error) out += "Worst absolute error: " + six(*bounds.worst_error) + " rad/s²\n";
   if (selected) {
     const JointModel& m = selected->model;
@@ -88,22 +160,8 @@ std::string json_report(const Case& c, const AccelerationBounds& bounds,
   JsonWriter json;
   json.begin_object();
   write_summary(json, bounds);
-  json.key("candidates").begin_array();
-  for (const Candidate& candidate : bounds.candidates) {
-    json.begin_object();
-    json.key("numerator").text(end_name(candidate.numerator));
-    json.key("inertia").text(end_name(candidate.inertia));
-    json.key("acceleration").number(candidate.acceleration);
-    json.key("attainsMin").boolean(candidate.attains_min);
-    json.key("attainsMax").boolean(candidate.attains_max);
-    json.end_object();
-  }
-  json.end_array();
-  json.key("box").begin_object();
-  json.key("inertia").interval(c.family.inertia);
-  json.key("damping").interval(c.family.damping);
-  json.key("disturbance").interval(c.family.disturbance);
-  json.end_object();
+  write_candidates(json, bounds.candidates);
+  write_box(json, c.family.inertia, c.family.damping, c.family.disturbance);
   if (selected) {
     const ModelResponse& r = selected->response;
     json.key("selected").begin_object();
@@ -124,13 +182,61 @@ std::string json_report(const Case& c, const AccelerationBounds& bounds,
   return json.str();
 }
 
-std::string batch_line(const AccelerationBounds& bounds) {
+std::string batch_line(const AccelerationBounds& bounds) { return summary_line(bounds); }
+
+std::string human_report(const IntervalParameterSet& inputs, const CertifiedBounds& bounds) {
+  const ParameterSet& lo = inputs.lower();
+  const ParameterSet& hi = inputs.upper();
+  std::string out =
+      "Certified bounds: each interval contains the exact value for the inputs, rounded outward "
+      "to 6 decimals\n";
+  out += family_line(outward(bounds.box.inertia), outward(bounds.box.damping),
+                     outward(bounds.box.disturbance));
+  out += "State: v in ";
+  out += outward({*lo.velocity, *hi.velocity});
+  out += " rad/s";
+  if (lo.a_des) {
+    out += ", a_des in ";
+    out += outward({*lo.a_des, *hi.a_des});
+    out += " rad/s²\nCommand: tau = Jhat a_des + Bhat v in ";
+  } else {
+    out += "\nApplied torque: tau in ";
+  }
+  out += outward(bounds.torque);
+  out += " N·m\n";
+  out += numerator_line(outward(bounds.numerator));
+  out += "Candidates N/J:\n";
+  for (const CertifiedCandidate& candidate : bounds.candidates) {
+    std::string value = " in ";
+    value += outward(candidate.acceleration);
+    out += candidate_line(candidate.numerator, candidate.inertia, value, candidate.attains_min,
+                          candidate.attains_max);
+  }
+  out += acceleration_line(outward(bounds.acceleration));
+  if (bounds.worst_error) {
+    out += "Worst absolute error: at most ";
+    out += format_up(*bounds.worst_error, 6);
+    out += " rad/s²\n";
+  }
+  out += bounds.tightest
+             ? "Tightest doubles: yes, each end is the nearest double on its side of the exact "
+               "value\n"
+             : "Tightest doubles: no, the ends still enclose the exact values but may be an ulp "
+               "or more wider than the nearest doubles\n";
+  return out;
+}
+
+std::string json_report(const CertifiedBounds& bounds) {
   JsonWriter json;
   json.begin_object();
   write_summary(json, bounds);
+  write_candidates(json, bounds.candidates);
+  write_box(json, bounds.box.inertia, bounds.box.damping, bounds.box.disturbance);
   json.end_object();
   return json.str();
 }
+
+std::string batch_line(const CertifiedBounds& bounds) { return summary_line(bounds); }
 
 std::string error_line(std::string_view message) {
   JsonWriter json;

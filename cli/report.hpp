@@ -1,5 +1,5 @@
 // The CLI's outputs for one case: a readable report, one JSON object, and
-// the short JSON line of --batch.
+// the short JSON line of --batch; each plain or certified.
 #pragma once
 
 #include <optional>
@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "accel/bounds.hpp"
+#include "accel/certified.hpp"
 #include "accel/parameters.hpp"
 
 namespace accel::cli {
@@ -21,6 +22,10 @@ std::string human_report(const Case& c, const AccelerationBounds& bounds,
 std::string json_report(const Case& c, const AccelerationBounds& bounds,
                         const std::optional<SelectedModel>& selected);
 std::string batch_line(const AccelerationBounds& bounds);
+// `inputs` are the parameters the bounds are of, for the state they show.
+std::string human_report(const IntervalParameterSet& inputs, const CertifiedBounds& bounds);
+std::string json_report(const CertifiedBounds& bounds);
+std::string batch_line(const CertifiedBounds& bounds);
 std::string error_line(std::string_view message);
 
 }  // namespace accel::cli

@@ -32,10 +32,15 @@ seed 0 1 0.2 0.8 0.4 0.1 0.2 -0.2 0.4 1 1.2 >"$c/ranges-torque"
 printf '\x04-1.625e-3' >"$c/decimal"
 printf '\x042.4703282292062327208828439643411068618252990130716238221279284125e-324' \
   >"$c/decimal-half-subnormal"
-# Seeds for batch_fuzz: a good line and a broken one (mode byte 0), and the
-# lesson's box as doubles (mode byte 1).
+# Seeds for batch_fuzz: a good line and a broken one (mode byte 0), certified
+# lines (mode byte 0, and 2: as after --certified --batch), and the lesson's
+# box as doubles (mode byte 1).
 b="$out/batch-corpus"
 printf '\x00{"jHat":1,"bHat":0.2,"rJ":0.2,"rB":0.1,"dMax":0.2,"v":1,"aDes":1}' >"$b/lesson"
+printf '\x00{"jHat":1,"bHat":0.2,"rJ":"0.2","rB":0.1,"dMax":0.2,"v":1,"aDes":1,"certified":true}' \
+  >"$b/certified"
+printf '\x02{"jMin":"1e-300","jMax":1,"bMin":0,"bMax":0,"dMin":0,"dMax":0,"jHat":1,"bHat":0,"v":1,"torque":1e300}' \
+  >"$b/certified-overflow"
 printf '\x00{"jMin":0.8,"jMax":1.2,"bHat":0.2,"jHat":"x","v":-1e999,"aDes":1' >"$b/broken"
 seed 1 1 0.2 0.2 0.1 0.2 1 1 0.5 0.5 -0.5 21 -2 2 >"$b/lesson-doubles"
 

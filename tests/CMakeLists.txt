@@ -18,6 +18,10 @@ accel_test(seed_cases_test cpp/seed_cases_test.cpp cpp/fixtures.cpp)
 accel_test(properties_test cpp/properties_test.cpp)
 accel_test(cli_test cpp/cli_test.cpp cpp/fixtures.cpp)
 add_dependencies(cli_test accel-bounds)
+# The CLI's certified mode against the exact rational reference (GMP).
+accel_test(cli_certified_test cpp/cli_certified_test.cpp cpp/fixtures.cpp)
+target_link_libraries(cli_certified_test PRIVATE gmpxx gmp)
+add_dependencies(cli_certified_test accel-bounds)
 
 # Certified bounds against an exact rational reference (GMP).
 accel_test(certified_test cpp/certified_test.cpp)

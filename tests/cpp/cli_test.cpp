@@ -1,10 +1,6 @@
 // The accel-bounds CLI as a user runs it: --example, --batch, flags, errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -12,45 +8,17 @@
 
 #include "accel/number_text.hpp"
 #include "accel/parameters.hpp"
+#include "cli_run.hpp"
 #include "fixtures.hpp"
 
 namespace accel {
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Named after the running test, so that ctest -j runs them side by side.
-std::string scratch(const std::string& name) {
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  return ::testing::TempDir() + "accel_cli_" + test->name() + "_" + name;
-}
-
-CliRun run_cli(const std::string& args, const std::string& input = "") {
-  const std::string in = scratch("in"), out = scratch("out"), err = scratch("err");
-  std::ofstream(in, std::ios::binary) << input;
-  const std::string command =
-      std::string(ACCEL_CLI_PATH) + " " + args + " <" + in + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
+using testing::CliRun;
+using testing::lines_of;
+using testing::read_file;
+using testing::run_cli;
+using testing::scratch;
 
 TEST(Cli, ExamplePrintsTheLessonsExpectedOutput) {
   const CliRun run = run_cli("--example");

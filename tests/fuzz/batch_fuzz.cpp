@@ -1,6 +1,7 @@
 // libFuzzer target (scripts/fuzz.sh) for the input side under ASan and UBSan:
-// the first byte picks a mode. Mode 0: the rest is a --batch line, whose
-// answer must be one line of valid JSON, an error or a well-formed result.
+// the first byte picks a mode. Even: the rest is a --batch line, whose
+// answer must be one line of valid JSON, an error or a well-formed result
+// (plain or certified; 2 mod 4 answers as after --certified --batch).
 // Otherwise the rest is doubles fed to the core's validation and bounds,
 // whose results must be finite and ordered whenever they are accepted.
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "../cpp/answer_json.hpp"
 #include "accel/bounds.hpp"
 #include "batch.hpp"
 
@@ -22,10 +24,10 @@ namespace {
   std::abort();
 }
 
-void check_batch_line(std::string_view line) {
-  const std::string answer = accel::cli::batch_answer(line);
+void check_batch_line(std::string_view line, bool certified) {
+  const std::string answer = accel::cli::batch_answer(line, certified);
   if (answer.find('\n') != std::string::npos) fail("an answer spans lines: " + answer);
-  const auto json = nlohmann::json::parse(answer, nullptr, /*allow_exceptions=*/false);
+  const auto json = accel::testing::parse_answer(answer);
   if (!json.is_object()) fail("an answer is not a JSON object: " + answer);
   if (json.contains("error")) {
     if (!json["error"].is_string() || json.size() != 1) fail("a malformed error: " + answer);
@@ -33,8 +35,19 @@ void check_batch_line(std::string_view line) {
   }
   const auto& a = json["acceleration"];
   const auto& n = json["numerator"];
-  if (!a.is_array() || !n.is_array() || !json["torque"].is_number()) fail("no result: " + answer);
-  if (!(a[0].get<double>() <= a[1].get<double>()) || !(n[0].get<double>() <= n[1].get<double>())) {
+  const auto& torque = json["torque"];
+  // A certified answer has a torque interval and says whether it is tightest.
+  const bool interval =
+      torque.is_array() && json.contains("tightest") && json["tightest"].is_boolean();
+  if (!a.is_array() || !n.is_array() || !(accel::testing::is_number(torque) || interval)) {
+    fail("no result: " + answer);
+  }
+  const auto ordered_pair = [](const nlohmann::json& pair) {
+    return pair.size() == 2 && accel::testing::is_number(pair[0]) &&
+           accel::testing::is_number(pair[1]) &&
+           accel::testing::number_of(pair[0]) <= accel::testing::number_of(pair[1]);
+  };
+  if (!ordered_pair(a) || !ordered_pair(n) || (interval && !ordered_pair(torque))) {
     fail("an unordered interval: " + answer);
   }
 }
@@ -103,7 +116,7 @@ void check_core(Doubles in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   if (data[0] % 2 == 0) {
-    check_batch_line({reinterpret_cast<const char*>(data + 1), size - 1});
+    check_batch_line({reinterpret_cast<const char*>(data + 1), size - 1}, data[0] % 4 == 2);
   } else {
     check_core({data + 1, size - 1});
   }
