@@ -39,3 +39,29 @@ test('a million bounds calls and ten thousand sweeps leave the memory as it was'
   assert.ok(Number.isFinite(sum) && sum > 0);
   assert.deepEqual(core.bounds(defaults).acceleration, [0.5833333333333334, 1.6249999999999998]);
 });
+
+test('certified bounds, sweeps and outward formatting, numbers and decimals, leave the memory as it was', async () => {
+  const core = await loadCore();
+  const certified = { ...defaults, rJ: '0.2', certified: true };
+  const range = { from: -2, to: 2, points: 201, model };
+  core.bounds(certified);
+  core.sweep(certified, range);
+  core.formatUp(1, 6);
+  const before = core.memoryUsage();
+
+  let sum = 0;
+  for (let i = 0; i < 20_000; ++i) {
+    // Every tenth call breaks a rule, in the decimal text or in the box.
+    const params = i % 10 === 0 ? { ...certified, dMax: i % 20 ? 'x' : `-${i}` } : { ...certified, aDes: `${i % 2001}e-3` };
+    try {
+      const b = core.bounds(params);
+      sum += b.acceleration[1] + core.formatUp(b.acceleration[1], 6).length;
+    } catch (error) {
+      assert.ok(error instanceof AccelInputError);
+    }
+  }
+  for (let i = 0; i < 200; ++i) sum += core.sweep({ ...certified, v: `${i % 7 - 3}` }, range).hi[200];
+
+  assert.deepEqual(core.memoryUsage(), before);
+  assert.ok(Number.isFinite(sum) && sum > 0);
+});

@@ -56,6 +56,9 @@ export async function loadCore(options = {}) {
     actual: (params, model) => unwrap(module.actual(params, model)),
     selectedModel: (params, position) => unwrap(module.selectedModel(params, position)),
     trajectory: (params, samples) => unwrap(module.trajectory(params, samples)),
+    // A certified end printed with `decimals` digits, rounded down or up.
+    formatDown: (value, decimals) => unwrap(module.formatDown(value, decimals)).text,
+    formatUp: (value, decimals) => unwrap(module.formatUp(value, decimals)).text,
     // For leak checks: the heap, the bytes malloc holds, and the JS values the binding holds.
     memoryUsage: () => ({
       heapBytes: module.HEAPU8.length,

@@ -1,8 +1,8 @@
 // The Embind layer: reads JS objects into the core's types and writes the
 // core's results back as JS objects. Every rule and every message about the
 // model is the core's; this file only checks that each value is a number under
-// a known key (and that sweep points fit the core's int, and that trajectory
-// samples are arrays of numbers).
+// a known key, or in certified mode a number or a string (and that sweep
+// points fit the core's int, and that trajectory samples are arrays of numbers).
 //
 // Nothing here throws. A failure comes back as its message, a string, which
 // web/api/index.mjs turns into an AccelInputError: a C++ exception would reach
@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "accel/bounds.hpp"
+#include "accel/certified.hpp"
+#include "accel/decimal_text.hpp"
 #include "accel/number_text.hpp"
 #include "accel/parameters.hpp"
 #include "accel/trajectory.hpp"
@@ -68,24 +70,73 @@ Result<std::optional<double>> number_at(const val& object, const val& key,
   return std::optional<double>{value.as<double>()};
 }
 
-// The keys are the core's parameter_names(); which of them a case needs is
-// the core's rule, so absent keys stay absent here.
-Result<ParameterSet> parameters_from(const val& object) {
-  // The keys as JS strings, made once: making them on every call cost a quarter of it.
+// The keys as JS strings, made once: making them on every call cost a quarter of it.
+const std::vector<val>& parameter_keys() {
   static const std::vector<val> keys = [] {
     std::vector<val> keys;
     for (const auto& name : parameter_names()) keys.emplace_back(std::string(name.key));
     return keys;
   }();
-  if (auto broken = check_object(object, "parameters")) return *broken;
-  const auto known = [](const std::string& key) { return parameter_field(key) != nullptr; };
-  if (auto broken = check_keys(object, "unknown parameter", known)) return *broken;
+  return keys;
+}
+
+// bounds and sweep also take the switch certified among the parameters.
+enum class Switch { none, certified };
+
+std::optional<InputError> check_parameters(const val& object, Switch allowed) {
+  if (auto broken = check_object(object, "parameters")) return broken;
+  const auto known = [allowed](const std::string& key) {
+    return parameter_field(key) != nullptr || (allowed == Switch::certified && key == "certified");
+  };
+  return check_keys(object, "unknown parameter", known);
+}
+
+// The keys are the core's parameter_names(); which of them a case needs is
+// the core's rule, so absent keys stay absent here.
+Result<ParameterSet> parameters_from(const val& object, Switch allowed = Switch::none) {
+  if (auto broken = check_parameters(object, allowed)) return *broken;
   ParameterSet parameters;
-  for (std::size_t i = 0; i < keys.size(); ++i) {
+  for (std::size_t i = 0; i < parameter_keys().size(); ++i) {
     const ParameterName& name = parameter_names()[i];
-    const auto number = number_at(object, keys[i], std::string(name.key));
+    const auto number = number_at(object, parameter_keys()[i], std::string(name.key));
     if (!number.ok()) return error_of(number);
     parameters.*name.field = number.value();
+  }
+  return parameters;
+}
+
+Result<bool> certified_from(const val& parameters) {
+  const val flag = parameters["certified"];
+  if (flag.isUndefined()) return false;
+  if (type_name(flag) != "boolean") {
+    return InputError{"certified must be true or false, got " + type_name(flag)};
+  }
+  return flag.as<bool>();
+}
+
+// In certified mode a number is that double exactly and a string is the
+// decimal it spells (decimal_text.hpp). The request keys are checked but left
+// out where the caller varies the request itself, as the sweep does.
+enum class Request { given, varied };
+
+Result<IntervalParameterSet> interval_parameters_from(const val& object, Request request) {
+  IntervalParameterSet parameters;
+  IntervalParameterSet left_out;
+  for (std::size_t i = 0; i < parameter_keys().size(); ++i) {
+    const std::string_view key = parameter_names()[i].key;
+    const val value = object[parameter_keys()[i]];
+    if (value.isUndefined()) continue;
+    const bool varied = request == Request::varied && (key == "aDes" || key == "torque");
+    IntervalParameterSet& into = varied ? left_out : parameters;
+    if (value.isNumber()) {
+      into.set(key, value.as<double>());
+    } else if (value.isString()) {
+      if (auto broken = into.set_decimal(key, value.as<std::string>())) return *broken;
+    } else {
+      std::string message(key);
+      message += " must be a number or a decimal string, got ";
+      return InputError{message += type_name(value)};
+    }
   }
   return parameters;
 }
@@ -139,8 +190,58 @@ val copy_out(const std::vector<double>& values) {
   return val(emscripten::typed_memory_view(values.size(), values.data())).call<val>("slice");
 }
 
+val candidate_of(End numerator, End inertia, const val& acceleration, bool attains_min,
+                 bool attains_max) {
+  val candidate = val::object();
+  candidate.set("numerator", end_name(numerator));
+  candidate.set("inertia", end_name(inertia));
+  candidate.set("acceleration", acceleration);
+  candidate.set("attainsMin", attains_min);
+  candidate.set("attainsMax", attains_max);
+  return candidate;
+}
+
+val box_of(Interval inertia, Interval damping, Interval disturbance) {
+  val box = val::object();
+  box.set("inertia", pair(inertia));
+  box.set("damping", pair(damping));
+  box.set("disturbance", pair(disturbance));
+  return box;
+}
+
+val certified_bounds_of(const val& parameters) {
+  const auto given = interval_parameters_from(parameters, Request::given);
+  if (!given.ok()) return val(given.error());
+  const auto result = certified_bounds(given.value());
+  if (!result.ok()) return val(result.error());
+  const CertifiedBounds& bounds = result.value();
+
+  val candidates = val::array();
+  for (std::size_t i = 0; i < bounds.candidates.size(); ++i) {
+    const CertifiedCandidate& c = bounds.candidates[i];
+    candidates.set(i, candidate_of(c.numerator, c.inertia, pair(c.acceleration), c.attains_min,
+                                   c.attains_max));
+  }
+  val out = val::object();
+  out.set("torque", pair(bounds.torque));
+  out.set("numerator", pair(bounds.numerator));
+  out.set("acceleration", pair(bounds.acceleration));
+  if (bounds.worst_error) out.set("worstError", *bounds.worst_error);
+  out.set("candidates", candidates);
+  out.set("tightest", bounds.tightest);
+  out.set("box", box_of(bounds.box.inertia, bounds.box.damping, bounds.box.disturbance));
+  return out;
+}
+
 val bounds(const val& parameters) {
-  const auto resolved = case_from(parameters);
+  if (auto broken = check_parameters(parameters, Switch::certified)) return val(broken->message);
+  const auto certified = certified_from(parameters);
+  if (!certified.ok()) return val(certified.error());
+  if (certified.value()) return certified_bounds_of(parameters);
+
+  const auto given = parameters_from(parameters, Switch::certified);
+  if (!given.ok()) return val(given.error());
+  const auto resolved = resolve_case(given.value());
   if (!resolved.ok()) return val(resolved.error());
   const auto& [family, command] = resolved.value();
   const auto result = acceleration_bounds(family, command);
@@ -150,41 +251,43 @@ val bounds(const val& parameters) {
   val candidates = val::array();
   for (std::size_t i = 0; i < bounds.candidates.size(); ++i) {
     const Candidate& c = bounds.candidates[i];
-    val candidate = val::object();
-    candidate.set("numerator", end_name(c.numerator));
-    candidate.set("inertia", end_name(c.inertia));
-    candidate.set("acceleration", c.acceleration);
-    candidate.set("attainsMin", c.attains_min);
-    candidate.set("attainsMax", c.attains_max);
-    candidates.set(i, candidate);
+    candidates.set(
+        i, candidate_of(c.numerator, c.inertia, val(c.acceleration), c.attains_min, c.attains_max));
   }
-  val box = val::object();
-  box.set("inertia", pair(family.inertia));
-  box.set("damping", pair(family.damping));
-  box.set("disturbance", pair(family.disturbance));
-
   val out = val::object();
   out.set("torque", bounds.torque);
   out.set("numerator", pair(bounds.numerator));
   out.set("acceleration", pair(bounds.acceleration));
   if (bounds.worst_error) out.set("worstError", *bounds.worst_error);
   out.set("candidates", candidates);
-  out.set("box", box);
+  out.set("box", box_of(family.inertia, family.damping, family.disturbance));
   return out;
 }
 
-val sweep(const val& parameters, const val& range) {
-  const auto given = parameters_from(parameters);
-  if (!given.ok()) return val(given.error());
-  // The sweep varies the request itself, so aDes and torque (numbers, as
-  // checked) are ignored; a zero torque stands in for them so that the core
-  // still checks the box and v.
+// The sweep varies the request itself, so aDes and torque are ignored (once
+// checked to be numbers, or in certified mode decimals).
+Result<Band> band_of(const val& parameters, const SweepRange& range,
+                     const std::optional<JointModel>& selected) {
+  const auto certified = certified_from(parameters);
+  if (!certified.ok()) return error_of(certified);
+  if (certified.value()) {
+    const auto given = interval_parameters_from(parameters, Request::varied);
+    if (!given.ok()) return error_of(given);
+    return certified_sweep_band(given.value(), range, selected);
+  }
+  const auto given = parameters_from(parameters, Switch::certified);
+  if (!given.ok()) return error_of(given);
+  // A zero torque stands in for the request so that the core still checks the box and v.
   ParameterSet state = given.value();
   state.a_des.reset();
   state.torque = 0;
   const auto resolved = resolve_case(state);
-  if (!resolved.ok()) return val(resolved.error());
+  if (!resolved.ok()) return error_of(resolved);
+  return sweep_band(resolved.value().family, resolved.value().command.velocity, range, selected);
+}
 
+val sweep(const val& parameters, const val& range) {
+  if (auto broken = check_parameters(parameters, Switch::certified)) return val(broken->message);
   const auto numbers = numbers_from<3>(range, "sweep", {"from", "to", "points"}, "model");
   if (!numbers.ok()) return val(numbers.error());
   const auto [from, to, points] = numbers.value();
@@ -198,8 +301,7 @@ val sweep(const val& parameters, const val& range) {
     if (!read.ok()) return val(read.error());
     selected = read.value();
   }
-  const auto band = sweep_band(resolved.value().family, resolved.value().command.velocity,
-                               {from, to, static_cast<int>(points)}, selected);
+  const auto band = band_of(parameters, {from, to, static_cast<int>(points)}, selected);
   if (!band.ok()) return val(band.error());
 
   val out = val::object();
@@ -301,6 +403,23 @@ val trajectory(const val& parameters, const val& samples) {
   return out;
 }
 
+// A certified end as the page prints it: rounded outward, so that the printed
+// interval still contains the truth. The checks keep the int conversion
+// defined and the text short; the text comes wrapped, a bare string being a
+// failure here.
+template <std::string (*Format)(double, int)>
+val formatted(const val& value, const val& decimals) {
+  if (!value.isNumber()) return val("value must be a number, got " + type_name(value));
+  const double k = decimals.isNumber() ? decimals.as<double>() : -1;
+  if (!(std::trunc(k) == k && k >= 0 && k <= 30)) {
+    return val("decimals must be an integer from 0 to 30, got " +
+               (decimals.isNumber() ? shortest_text(k) : type_name(decimals)));
+  }
+  val out = val::object();
+  out.set("text", Format(value.as<double>(), static_cast<int>(k)));
+  return out;
+}
+
 // Bytes malloc has handed out and not taken back, so that tests can see a leak
 // of any size; the heap size alone only changes once the free space runs out.
 double malloc_in_use() { return mallinfo().uordblks; }
@@ -314,5 +433,7 @@ EMSCRIPTEN_BINDINGS(accel_core) {
   emscripten::function("actual", &accel::wasm::actual);
   emscripten::function("selectedModel", &accel::wasm::selected_model);
   emscripten::function("trajectory", &accel::wasm::trajectory);
+  emscripten::function("formatDown", &accel::wasm::formatted<accel::format_down>);
+  emscripten::function("formatUp", &accel::wasm::formatted<accel::format_up>);
   emscripten::function("mallocInUse", &accel::wasm::malloc_in_use);
 }
