@@ -1,14 +1,15 @@
 // Accessibility. axe-core's WCAG 2 A/AA and best-practice rules over every
-// view a student reaches: the default view at both sizes, each preset, an
-// input that breaks a rule, the data table and keyboard help open, embed mode,
-// dark mode, 200 % zoom (saving screenshots of the last two). A walk with the
+// view a student reaches: the default view at both sizes, each preset,
+// certified mode, an input that breaks a rule, the data table and keyboard
+// help open, embed mode, dark mode, 200 % zoom (saving screenshots of the
+// last two). A walk with the
 // keyboard alone reaches and operates every control in reading order; the
 // sliders' keys, their spoken values, the live region and the chart's text
 // alternative say what the lesson needs.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import {
-  SCREENSHOTS, VIEWPORTS, axeViolations, core, exactBounds, fixtures, openLab, readouts, startLab,
+  SCREENSHOTS, VIEWPORTS, axeViolations, certifiedBounds, core, exactBounds, fixtures, openLab, readouts, startLab,
 } from './harness.mjs';
 
 const defaults = fixtures.defaults;
@@ -27,28 +28,35 @@ let lab;
 before(async () => { lab = await startLab(); });
 after(async () => { await lab?.close(); });
 
-test('no axe violations: the default view, every preset, a broken rule, the data and the help open', async () => {
+test('no axe violations: the default view, every preset, certified, a broken rule, the data and the help open', async () => {
   const page = await openLab(lab);
   assert.deepEqual(await axeViolations(page), [], 'default');
   for (const preset of fixtures.presets) {
     await page.getByRole('button', { name: preset.name, exact: true }).click();
     assert.deepEqual(await axeViolations(page), [], preset.name);
   }
+  await page.getByRole('switch', { name: 'Certified' }).check();
+  assert.deepEqual(await axeViolations(page), [], 'certified');
   await page.getByRole('button', { name: 'Show data' }).click();
   await page.getByText('Keyboard help').click();
-  assert.deepEqual(await axeViolations(page), [], 'data and help open');
+  assert.deepEqual(await axeViolations(page), [], 'certified, data and help open');
   await page.fill('#lab-rJ-box', '1');
+  assert.deepEqual(await axeViolations(page), [], 'certified, a broken rule');
+  await page.getByRole('switch', { name: 'Certified' }).uncheck();
   assert.deepEqual(await axeViolations(page), [], 'a broken rule');
   assert.deepEqual(page.problems, []);
   await page.close();
 });
 
-test('no axe violations on a phone, in embed mode and in dark mode', async () => {
+test('no axe violations on a phone, in embed mode, in dark mode and certified', async () => {
   const views = [
     ['phone', '', { viewport: VIEWPORTS.phone }],
     ['embed', '?embed=1', { viewport: VIEWPORTS.phone }],
     ['embed, nothing to click', '?embed=1&controls=none&presets=none', { viewport: VIEWPORTS.phone }],
     ['dark, broken rules', '?rJ=1&sJ=2&aFrom=3', { colorScheme: 'dark' }],
+    ['certified, phone', '?certified=1', { viewport: VIEWPORTS.phone }],
+    ['certified, dark, ends not the nearest doubles', '?certified=1&aDes=1e300&v=1e-300', { colorScheme: 'dark' }],
+    ['certified embed with its switch', '?embed=1&certified=1&controls=aDes,certified', { viewport: VIEWPORTS.phone }],
   ];
   for (const [name, path, options] of views) {
     const page = await openLab(lab, path, options);
@@ -172,6 +180,15 @@ async function keyboardWalk(page) {
       stops.push(next);
       await page.keyboard.press('ArrowUp');
       assert.deepEqual(await state(page), before);
+    } else if (stop.type === 'checkbox') {
+      // The certified switch: Space turns it on, and off again.
+      await page.keyboard.press('Space');
+      const now = await state(page);
+      assert.equal(now.certified, true, 'Space switches certified on');
+      const params = Object.fromEntries(Object.keys(defaults).map((key) => [key, now[key]]));
+      assert.equal((await readouts(page)).acceleration.value, certifiedBounds(params).acceleration.join(','));
+      await page.keyboard.press('Space');
+      assert.equal((await state(page)).certified, false, 'Space switches certified off');
     } else if (stop.dataset.preset) {
       await page.keyboard.press('Enter');
       assert.equal(await page.$eval(`[data-preset="${stop.dataset.preset}"]`, (b) => b.getAttribute('aria-pressed')), 'true');

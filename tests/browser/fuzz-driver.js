@@ -1,10 +1,12 @@
 // The fuzz test's driver, run inside the lab's page (fuzz.test.mjs serves it
 // and the JS API, bundled on its own, from /__fuzz__/). A seeded stream of
 // steps works the lab's real controls through DOM events: slider keys and
-// drags, typed text (garbage too), preset and position clicks, the reset and
-// the toggles. After each step the page must show what a second, independent
-// core (not the lab's, nor its evaluate code) gives for the page's state, or
-// the error that core reports.
+// drags, typed text (garbage too), preset and position clicks, the reset,
+// the certified switch and the toggles. After each step the page must show
+// what a second, independent core (not the lab's, nor its evaluate code) gives
+// for the page's state, or the error that core reports: in certified mode the
+// certified bounds and band for the parameters as decimal text, printed
+// outward by that core's formatter.
 import { AccelInputError, loadCore } from './api.js';
 
 const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
@@ -36,7 +38,8 @@ const six = (x) => {
 };
 const pick = (object, keys) => Object.fromEntries(keys.map((key) => [key, object[key]]));
 
-// What the page must show for state, from the independent core.
+// What the page must show for state, from the independent core. Certified,
+// each parameter goes as its shortest decimal text; the selected model stays plain.
 function expected(core, state) {
   const nan = NUMBER_KEYS.filter((key) => !Number.isFinite(state[key]));
   if (nan.length) return { nan, errors: [] };
@@ -51,25 +54,32 @@ function expected(core, state) {
     }
   };
   const params = pick(state, PARAMETER_KEYS);
-  const bounds = attempt(() => core.bounds(params));
+  const asked = state.certified
+    ? { ...Object.fromEntries(PARAMETER_KEYS.map((key) => [key, String(state[key])])), certified: true } : params;
+  const bounds = attempt(() => core.bounds(asked));
   if (!bounds) return { nan, errors };
   const model = attempt(() => core.selectedModel(params, pick(state, POSITION_KEYS)));
   const actual = model && attempt(() => core.actual(params, model));
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
-  const sweep = attempt(() => core.sweep(params, model ? { ...range, model } : range));
+  const sweep = attempt(() => core.sweep(asked, model ? { ...range, model } : range));
   return { nan, errors, bounds, model, actual, sweep };
 }
 
+// How an end is printed: to nearest, or certified outward by the core.
+const roundingOf = (core, certified) => (certified
+  ? { down: (x) => core.formatDown(x, 6), up: (x) => core.formatUp(x, 6) } : { down: six, up: six });
+
 // The readouts' [text, data-value] the expected result gives.
-function expectedReadouts({ bounds, model, actual }) {
+function expectedReadouts({ bounds, model, actual }, round, certified) {
   const one = (x, unit) => [`${six(x)} ${unit}`, String(x)];
-  const range = ([lo, hi], unit) => [`[${six(lo)}, ${six(hi)}] ${unit}`, `${lo},${hi}`];
+  const range = ([lo, hi], unit) => [`[${round.down(lo)}, ${round.up(hi)}] ${unit}`, `${lo},${hi}`];
+  const worst = (x) => [`${certified ? 'at most ' : ''}${round.up(x)} ${UNITS.acceleration}`, String(x)];
   const none = ['—', ''];
   return {
-    torque: bounds ? one(bounds.torque, UNITS.torque) : none,
+    torque: bounds ? (certified ? range : one)(bounds.torque, UNITS.torque) : none,
     numerator: bounds ? range(bounds.numerator, UNITS.torque) : none,
     acceleration: bounds ? range(bounds.acceleration, UNITS.acceleration) : none,
-    'worst-error': bounds ? one(bounds.worstError, UNITS.acceleration) : none,
+    'worst-error': bounds ? worst(bounds.worstError) : none,
     'selected-j': model ? one(model.j, UNITS.inertia) : none,
     'selected-b': model ? one(model.b, UNITS.damping) : none,
     'selected-d': model ? one(model.d, UNITS.torque) : none,
@@ -81,10 +91,11 @@ function expectedReadouts({ bounds, model, actual }) {
 const sameNumbers = (a, b) => a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
 
 // Every difference between the page and want, as text; empty when they agree.
-function differences(root, lab, state, want) {
+function differences(root, lab, state, want, core) {
   const found = [];
+  const round = roundingOf(core, state.certified);
   const shown = Object.fromEntries([...root.querySelectorAll('[data-readout]')].map((e) => [e.dataset.readout, e]));
-  for (const [name, [text, value]] of Object.entries(expectedReadouts(want))) {
+  for (const [name, [text, value]] of Object.entries(expectedReadouts(want, round, state.certified))) {
     const element = shown[name];
     if (element.textContent !== text || element.dataset.value !== value) {
       found.push(`${name}: shows "${element.textContent}" (${element.dataset.value}), the core gives "${text}" (${value})`);
@@ -94,10 +105,17 @@ function differences(root, lab, state, want) {
     const [numerator, inertia] = cell.dataset.candidate.split('-');
     const candidate = want.bounds?.candidates.find((c) => c.numerator === numerator && c.inertia === inertia);
     const attains = candidate ? [candidate.attainsMin && 'min', candidate.attainsMax && 'max'].filter(Boolean).join(' ') : undefined;
-    if (cell.dataset.value !== (candidate ? String(candidate.acceleration) : '') || cell.dataset.attains !== attains) {
-      found.push(`candidate ${cell.dataset.candidate}: ${cell.dataset.value} ${cell.dataset.attains}`);
+    // Certified, a candidate is [lo, hi], whose String() is "lo,hi".
+    const a = candidate?.acceleration;
+    const text = !candidate ? '—' : state.certified ? `[${round.down(a[0])}, ${round.up(a[1])}]` : six(a);
+    if (cell.dataset.value !== (candidate ? String(candidate.acceleration) : '') || cell.dataset.attains !== attains
+      || cell.textContent !== text) {
+      found.push(`candidate ${cell.dataset.candidate}: "${cell.textContent}" ${cell.dataset.value} ${cell.dataset.attains}`);
     }
   }
+  // The note that explains certified mode shows exactly while it is on.
+  if (root.querySelector('[data-part="certified-note"]').hidden === state.certified) found.push('the certified note');
+  if (root.querySelector('[data-part="certified"] input').checked !== state.certified) found.push('the certified switch');
   // The messages: "Enter a number." beside each empty box, the core's message somewhere in the lab.
   const messages = [...root.querySelectorAll('.control-message, [data-part="global-error"]')].map((e) => e.textContent).join(' ');
   for (const key of want.nan) {
@@ -119,7 +137,7 @@ function differences(root, lab, state, want) {
   const rows = table.querySelector('tbody').rows;
   if (table.classList.contains('visually-hidden')) { /* checked once the input settles */ } else if (rows.length !== (sweep?.aDes.length ?? 0)) {
     found.push(`the data table has ${rows.length} rows`);
-  } else if (sweep && rows[rows.length - 1].cells[2].textContent !== six(sweep.hi.at(-1))) found.push('the data table\'s last row');
+  } else if (sweep && rows[rows.length - 1].cells[2].textContent !== round.up(sweep.hi.at(-1))) found.push('the data table\'s last row');
   // Each input shows the state.
   for (const key of NUMBER_KEYS) {
     const box = root.querySelector(`#lab-${key}-box`);
@@ -201,6 +219,11 @@ export async function createFuzzer(seed, wasmUrl) {
       el('[data-part="reset"]').click();
       return ['reset', lab.getState().jHat === 1 && lab.getState().aTo === 2];
     }],
+    [5, () => {
+      const before = lab.getState().certified;
+      el('[data-part="certified"] input').click();
+      return [`switch certified ${before ? 'off' : 'on'}`, lab.getState().certified === !before];
+    }],
     [8, () => {
       const toggle = choose([el('[data-part="data-toggle"]'), el('.keyboard-help summary')]);
       const before = JSON.stringify(lab.getState());
@@ -215,8 +238,9 @@ export async function createFuzzer(seed, wasmUrl) {
   };
 
   let count = 0;
-  // How many steps ended with a band, with only the readouts, with nothing.
-  const seen = { band: 0, readouts: 0, none: 0 };
+  // How many steps ended with a band, with only the readouts, with nothing;
+  // how many of them certified.
+  const seen = { band: 0, readouts: 0, none: 0, certified: 0 };
   return {
     // Runs n steps; stops at the first failure and says where.
     run(n) {
@@ -226,7 +250,8 @@ export async function createFuzzer(seed, wasmUrl) {
         const state = lab.getState();
         const want = expected(core, state);
         seen[want.sweep ? 'band' : want.bounds ? 'readouts' : 'none'] += 1;
-        const found = ok ? differences(root, lab, state, want) : [`the step left the state wrong: ${JSON.stringify(state)}`];
+        if (state.certified) seen.certified += 1;
+        const found = ok ? differences(root, lab, state, want, core) : [`the step left the state wrong: ${JSON.stringify(state)}`];
         if (errors.length) found.push(...errors.splice(0).map((message) => `uncaught: ${message}`));
         if ('pwned' in window) found.push('a typed value ran as script');
         if (found.length) return { failed: { step: count, did, found, state } };

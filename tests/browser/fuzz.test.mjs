@@ -1,7 +1,8 @@
 // Fuzzing the page: a seeded random stream of 10,000 steps through the lab's
-// real controls (fuzz-driver.js, run in the page in batches), each followed by
-// a check of every readout, message, plotted line and input against a second
-// core loaded in the page through the JS API on its own. No console error, no
+// real controls (fuzz-driver.js, run in the page in batches; the certified
+// switch among them), each followed by a check of every readout, message,
+// plotted line and input against a second core loaded in the page through the
+// JS API on its own, plain or certified as the page is. No console error, no
 // uncaught exception, and neither the JS heap nor the WebAssembly memory grows
 // over the run. The seed is in the test's name; replay a failure with
 //   FUZZ_SEED=<seed> node --test tests/browser/fuzz.test.mjs
@@ -52,7 +53,9 @@ let lab;
 before(async () => { lab = await startLab({ args: ['--enable-precise-memory-info', '--js-flags=--expose-gc'] }); });
 after(async () => { await lab?.close(); });
 
-test(`fuzz: ${STEPS} random steps, readouts always the JS API's (FUZZ_SEED=${SEED})`, { timeout: 300_000 }, async () => {
+// About 3.5 minutes on two cores, a third of it the certified steps (each
+// certified sweep costs milliseconds, in the page and in the driver's core).
+test(`fuzz: ${STEPS} random steps, readouts always the JS API's (FUZZ_SEED=${SEED})`, { timeout: 480_000 }, async () => {
   const page = await openLab(lab, '', { initScript: captureWasmMemory });
   await serveFuzzFiles(page, lab.url);
   await page.evaluate(async ({ seed, wasmUrl }) => {

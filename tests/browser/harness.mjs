@@ -188,6 +188,13 @@ export function exactBounds(params) {
   };
 }
 
+// The certified bounds the page must show for params (numbers, as in the
+// state): each parameter passed as its decimal text, as the page does.
+export function certifiedBounds(params) {
+  const texts = Object.fromEntries(Object.entries(params).map(([key, value]) => [key, String(value)]));
+  return core.bounds({ ...texts, certified: true });
+}
+
 const axeSource = await readFile(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 // axe-core's WCAG 2 A/AA and best-practice rules on the page as it is now,

@@ -4,7 +4,7 @@
 // ignored.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { UNITS, datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import { UNITS, certifiedBounds, datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
 
 const defaults = fixtures.defaults;
 
@@ -82,8 +82,10 @@ test('a preset can be named in the link, loosely, with single values on top', as
 test('the certified switch and the view stay in the link', async () => {
   const page = await openLab(lab, '?certified=1&controls=aDes,rJ&presets=zero-acceleration-command,negative-acceleration');
   assert.equal((await page.evaluate(() => window.accelLab.getState())).certified, true);
-  // Until the core's certified bounds reach the page, it says what it shows.
-  assert.match(await page.textContent('[data-part="mode-note"]'), /certified bounds.*cannot compute yet/);
+  // The lab computes what the link asks for, without the switch the view leaves out.
+  assert.equal((await readouts(page)).acceleration.value, certifiedBounds(defaults).acceleration.join(','));
+  assert.match(await page.textContent('[data-part="certified-note"]'), /^Certified: each interval is rounded outward/);
+  assert.equal(await page.getByRole('switch', { name: 'Certified' }).count(), 0);
   assert.deepEqual(await page.$$eval('.control', (controls) => controls.map((c) => c.dataset.key)), ['rJ', 'aDes']);
   assert.deepEqual(await page.$$eval('[data-preset]', (buttons) => buttons.map((b) => b.dataset.preset)),
     ['negative-acceleration', 'zero-acceleration-command']);

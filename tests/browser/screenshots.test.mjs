@@ -1,7 +1,7 @@
-// Screenshots of the default view and of each preset, at a laptop's and a
-// phone's size, into build/screenshots/ (not committed) for a person to look
-// at: the band shaded, the lines distinguishable, the text legible. (Dark
-// mode and 200 % zoom: accessibility.test.mjs.)
+// Screenshots of the default view, of each preset and of certified mode, at
+// a laptop's and a phone's size, into build/screenshots/ (not committed) for
+// a person to look at: the band shaded, the lines distinguishable, the text
+// legible. (Dark mode and 200 % zoom: accessibility.test.mjs.)
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import { SCREENSHOTS as outDir, VIEWPORTS, fixtures, openLab, startLab } from './harness.mjs';
@@ -22,6 +22,8 @@ for (const [size, viewport] of Object.entries(VIEWPORTS)) {
       await page.evaluate(() => window.scrollTo(0, 0));
       await page.screenshot({ path: `${outDir}${size}-${slug(preset.name)}.png` });
     }
+    await page.getByRole('switch', { name: 'Certified' }).check();
+    await page.screenshot({ path: `${outDir}${size}-certified.png`, fullPage: true });
     await page.fill('#lab-rJ-box', '1');
     await page.screenshot({ path: `${outDir}${size}-invalid-box.png`, fullPage: size === 'desktop' });
     // Nothing may stick out sideways: a phone must not scroll horizontally.

@@ -2,8 +2,10 @@
 // changed in the result ("Acceleration range now 0.583 to 1.625 radians per
 // second squared, worst error 0.625."), so a screen reader hears what a
 // slider did without a word on every keypress. Three decimals: enough to hear
-// the band move, short enough to listen to. Errors are not repeated here:
-// the message beside the control is an alert of its own.
+// the band move, short enough to listen to; in certified mode rounded
+// outward, as on screen ("Certified acceleration range now 0.583 to 1.626
+// ..., worst error at most 0.626"). Errors are not repeated here: the
+// message beside the control is an alert of its own.
 import { fixedText, spoken } from './format.js';
 import { UNIT_SPOKEN } from './quantities.js';
 
@@ -12,20 +14,24 @@ const SETTLE_MS = 600;
 const say = (x) => spoken(fixedText(x, 3));
 
 // The result in parts, [subject, value], each compared with what was last said.
-function parts({ bounds, actual, sweep }) {
+function parts({ certified, round, bounds, actual, sweep }) {
   const unit = UNIT_SPOKEN.acceleration;
-  if (!bounds) return { band: ['acceleration range', 'none, while an input breaks a rule'] };
-  const [lo, hi] = bounds.acceleration;
+  const range = certified ? 'certified acceleration range' : 'acceleration range';
+  if (!bounds) return { band: [range, 'none, while an input breaks a rule'] };
+  const [lo, hi] = bounds.acceleration.map((x, i) => spoken(i ? round.up(x, 3) : round.down(x, 3)));
+  const worst = `${certified ? 'at most ' : ''}${spoken(round.up(bounds.worstError, 3))}`;
   return {
-    band: ['acceleration range', `${say(lo)} to ${say(hi)} ${unit}, worst error ${say(bounds.worstError)}`],
+    band: [range, `${lo} to ${hi} ${unit}, worst error ${worst}`],
     selected: ['selected model', actual ? `${say(actual.acceleration)} ${unit}` : 'none'],
     plot: ['plot', sweep ? 'shows the band' : 'shows no band'],
   };
 }
 
-// What changed since said, each "now"; if nothing did, the band "still".
+// What changed since said, each "now"; if nothing did, the band "still". A
+// subject changes too when certified mode is switched.
+const samePart = (a, b) => a?.[0] === b[0] && a?.[1] === b[1];
 function announcement(current, said) {
-  const changed = Object.entries(current).filter(([name, [, value]]) => said[name]?.[1] !== value)
+  const changed = Object.entries(current).filter(([name, part]) => !samePart(said[name], part))
     .map(([, [subject, value]]) => `${subject} now ${value}`);
   const [subject, value] = current.band;
   const text = changed.length ? changed.join('; ') : `${subject} still ${value}`;

@@ -3,7 +3,7 @@
 // PNG's subtitle and the names of downloaded files. Values are the state's,
 // as entered: the page computes nothing of the bound itself.
 import { describeCase, presetSlug } from './presets.js';
-import { UNIT_TEXT } from './quantities.js';
+import { FLAG_KEYS, UNIT_TEXT } from './quantities.js';
 
 // "Ĵ = 1 ± 0.2 kg·m², B̂ = 0.2 ± 0.1 N·m·s/rad, |d| ≤ 0.2 N·m, v = 1 rad/s"
 export function caseSentence(state) {
@@ -15,10 +15,12 @@ export function caseSentence(state) {
   ].join(', ');
 }
 
-// "accel-band_negative-acceleration_sJ=-1": the preset, then what differs
-// from it, so two downloads of different cases never share a name.
+// "accel-band_negative-acceleration_sJ=-1_certified": the preset, then what
+// differs from it, then the switches that are on, so two downloads of
+// different cases, or of one case plain and certified, never share a name.
 export function caseFileStem(state) {
   const { preset, changes } = describeCase(state);
   const start = preset ? presetSlug(preset) : changes.length === 0 && 'default-example';
-  return ['accel-band', start, ...changes.map(([key, value]) => `${key}=${value}`)].filter(Boolean).join('_');
+  return ['accel-band', start, ...changes.map(([key, value]) => `${key}=${value}`), ...FLAG_KEYS.filter((key) => state[key])]
+    .filter(Boolean).join('_');
 }

@@ -45,6 +45,16 @@ const requestLine = {
 
 const toPoints = (xs, ys) => Array.from(xs, (x, i) => ({ x, y: ys[i] }));
 
+// A tooltip prints a band end as the readouts do, by the rounding of the
+// result the chart shows (format.js): certified, a lower end rounds down and
+// an upper end up. The lines are values, to the nearest.
+const roundings = new WeakMap();
+const BAND_END = { a_min: () => 'down', a_max: () => 'up', 'band end': (index) => (index === 0 ? 'down' : 'up') };
+function pointText({ chart, dataset, dataIndex, parsed }) {
+  const end = BAND_END[dataset.label]?.(dataIndex);
+  return end ? roundings.get(chart)[end](parsed.y, 6) : sixDecimals(parsed.y);
+}
+
 // Limits rounded out to a tick step, so small changes to the inputs do not
 // make the axis jitter; the band and both lines always fit.
 function niceLimits(arrays) {
@@ -147,7 +157,7 @@ function options({ plugins, ...extra }) {
       tooltip: {
         callbacks: {
           title: (items) => `a_des = ${quantityText(items[0].parsed.x, UNIT_TEXT.acceleration)}`,
-          label: (item) => `${item.dataset.label} = ${sixDecimals(item.parsed.y)}`,
+          label: (item) => `${item.dataset.label} = ${pointText(item)}`,
         },
       },
       legend: { display: false },
@@ -157,26 +167,29 @@ function options({ plugins, ...extra }) {
   };
 }
 
+const bandName = (certified) => (certified ? 'the certified band' : 'the band');
+
 // The plot in words: the case, then the band and the selected model at the
 // current request. Shown under the plot (what a phone user reads while
 // dragging, and a printout's record of the inputs), read as the canvas's
 // description, and the subtitle of an exported figure.
-export function captionLines({ bounds, actual, sweep }, state) {
+export function captionLines({ certified, round, bounds, actual, sweep }, state) {
   if (!sweep) return ['No band while an input breaks a rule.'];
   const unit = UNIT_TEXT.acceleration;
-  let atRequest = `At a_des = ${quantityText(state.aDes, unit)} the band is ${intervalText(bounds.acceleration, unit)}`;
+  let atRequest = `At a_des = ${quantityText(state.aDes, unit)} ${bandName(certified)} is `
+    + `${intervalText(bounds.acceleration, unit, round)}`;
   if (actual) atRequest += ` and the selected model gives ${quantityText(actual.acceleration, unit)}`;
   return [`${caseSentence(state)}.`, `${atRequest}.`];
 }
 
 // The plot's shape in words, for its description: the band at both ends of
 // the sweep (the caption gives it at the current request) and the lines in it.
-export function shapeSentence({ sweep }) {
+export function shapeSentence({ certified, round, sweep }) {
   if (!sweep) return '';
   const unit = UNIT_TEXT.acceleration;
-  const at = (i) => `${intervalText([sweep.lo[i], sweep.hi[i]], unit)} at a_des = ${quantityText(sweep.aDes[i], unit)}`;
+  const at = (i) => `${intervalText([sweep.lo[i], sweep.hi[i]], unit, round)} at a_des = ${quantityText(sweep.aDes[i], unit)}`;
   const lines = sweep.selected ? 'The nominal line (dashed) and the selected model (diamonds) lie' : 'The nominal line (dashed) lies';
-  return `Across the plot the band goes from ${at(0)} to ${at(sweep.aDes.length - 1)}. ${lines} inside it.`;
+  return `Across the plot ${bandName(certified)} goes from ${at(0)} to ${at(sweep.aDes.length - 1)}. ${lines} inside it.`;
 }
 
 // A chart of the lab's datasets in palette; extra adds to its options and
@@ -192,6 +205,7 @@ export function buildChart(canvas, palette, extra = {}, plugins = []) {
 // Puts one evaluated state on chart; an empty chart when there is no band.
 export function plot(chart, result, state) {
   const { bounds, sweep } = result;
+  roundings.set(chart, result.round);
   const sets = chart.data.datasets;
   for (const set of sets) set.data = [];
   chart.options.plugins.requestLine.x = null;

@@ -1,6 +1,10 @@
 // Asks the core everything the page shows for one state, and turns each
-// rejected input into a message addressed to the controls it names.
+// rejected input into a message addressed to the controls it names. In
+// certified mode the band and the bounds are the core's certified ones and
+// are printed outward; the selected model stays plain, since one model's
+// acceleration is a value, not a bound.
 import { AccelInputError } from '../api/index.mjs';
+import { NEAREST, outward } from './format.js';
 import { NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
 
 // The core's messages use the lesson's symbols ("J_min = Jhat - rJ must be
@@ -28,21 +32,41 @@ function attempt(errors, call) {
   }
 }
 
+// The page's certified mode answers for the numbers as typed, so each
+// parameter goes to the core as decimal text, which it reads as that exact
+// real (the text "0.2" is the real 0.2, which no double equals). String(x) is
+// the shortest decimal that rounds to x, and a decimal of up to 15
+// significant digits (in the normal range of doubles) survives the trip
+// through a double, so for any such entry it is the typed number itself
+// (written "0.2" for a typed "0.20"). A longer entry was already rounded to a
+// double when the number box or the link was read; its shortest text is what
+// the lab holds, and what its link says.
+function certifiedParameters(params) {
+  const texts = Object.fromEntries(Object.entries(params).map(([key, value]) => [key, String(value)]));
+  return { ...texts, certified: true };
+}
+
 // Each stage needs the previous one: no selected model without a valid box,
 // and the band is drawn without the model if only the position is invalid.
+// round is how the result's ends are printed (format.js). This is the one
+// call per redraw: every view, export and announcement reads its result, so
+// the certified sweep (milliseconds, the costliest call) is made once.
 export function evaluate(core, state) {
+  const { certified } = state;
+  const mode = { certified, round: certified ? outward(core) : NEAREST };
   const errors = NUMBER_KEYS.filter((key) => !Number.isFinite(state[key])).map((key) => ({
     message: 'Enter a number.',
     keys: [key],
   }));
-  if (errors.length > 0) return { errors };
+  if (errors.length > 0) return { ...mode, errors };
 
   const params = pick(state, PARAMETER_KEYS);
-  const bounds = attempt(errors, () => core.bounds(params));
-  if (!bounds) return { errors };
+  const asked = certified ? certifiedParameters(params) : params;
+  const bounds = attempt(errors, () => core.bounds(asked));
+  if (!bounds) return { ...mode, errors };
   const model = attempt(errors, () => core.selectedModel(params, pick(state, POSITION_KEYS)));
   const actual = model && attempt(errors, () => core.actual(params, model));
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
-  const sweep = attempt(errors, () => core.sweep(params, model ? { ...range, model } : range));
-  return { bounds, model, actual, sweep, errors };
+  const sweep = attempt(errors, () => core.sweep(asked, model ? { ...range, model } : range));
+  return { ...mode, bounds, model, actual, sweep, errors };
 }

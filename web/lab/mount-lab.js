@@ -14,8 +14,10 @@ import { evaluate } from './evaluate.js';
 import { showNote } from './note.js';
 import { applyState, publicState, readOptions } from './options.js';
 import { createPlotTable } from './plot-table.js';
+import { FLAG_KEYS } from './quantities.js';
 import { createReadouts } from './readouts.js';
 import { createState } from './state.js';
+import { createSwitches } from './switches.js';
 import { createLabMarkup } from './template.js';
 import { queryFor } from './url.js';
 
@@ -26,9 +28,6 @@ const CONTROL_GROUPS = {
   'sweep-controls': ['aFrom', 'aTo'],
   'position-controls': ['sJ', 'sB', 'sD'],
 };
-
-const CERTIFIED_NOTE = 'This link asks for certified bounds, which this version of the lab cannot compute yet: '
-  + 'the values shown are the round-to-nearest ones.';
 
 const mountedIds = new Set();
 let mounted = 0;
@@ -42,7 +41,7 @@ function nextId() {
 // Removes the parts the view does not show, before anything is built in them.
 function removeUnshown(root, view) {
   const part = (name) => root.querySelector(`[data-part="${name}"]`);
-  for (const name of ['positions', 'reset', 'actions']) if (!view.controls.includes(name)) part(name).remove();
+  for (const name of ['positions', 'reset', 'actions', ...FLAG_KEYS]) if (!view.controls.includes(name)) part(name).remove();
   if (view.presets.length === 0) part('presets-panel').remove();
   if (view.embed) part('lesson').remove();
 }
@@ -50,7 +49,7 @@ function removeUnshown(root, view) {
 // Then every group and panel left with no control, so no empty frame or
 // stray heading remains, and marks the layout the CSS should use.
 function removeEmpty(root, view) {
-  const empty = (element) => !element.querySelector('.control, .position, .reset');
+  const empty = (element) => !element.querySelector('.control, .switch, .position, .reset');
   for (const group of [...root.querySelectorAll('[data-group]')].reverse()) if (empty(group)) group.remove();
   const controls = root.querySelector('[data-part="controls-panel"]');
   if (empty(controls)) controls.remove();
@@ -97,13 +96,14 @@ export async function mountLab(element, options = {}) {
     state,
     { presets: view.presets, radioName: idFor('position') },
   );
+  const switches = createSwitches(part, state);
   removeEmpty(root, view);
 
   const chart = createChart(part('plot'), {
     emptyNote: part('plot-empty'), captionText: part('plot-caption'), description: part('plot-description'),
   });
   const readouts = createReadouts(part('readouts'));
-  const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table') });
+  const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table'), bandWords: part('data-band') });
   const announcer = createAnnouncer(part('announcer'));
   const link = () => new URL(queryFor(state.get(), view), base).href;
   let latest = null;
@@ -118,6 +118,7 @@ export async function mountLab(element, options = {}) {
 
   controls.sync(state.get());
   choices.sync(state.get());
+  switches.sync(state.get());
   actions?.render({});
 
   let core;
@@ -136,8 +137,8 @@ export async function mountLab(element, options = {}) {
     chart.render(result, current);
     controls.sync(current);
     choices.sync(current);
+    switches.sync(current);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
-    showNote(part('mode-note'), current.certified ? CERTIFIED_NOTE : '');
     readouts.render(result);
     table.render(result);
     actions?.render(result);

@@ -6,9 +6,10 @@
 import { FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
 import { PRESETS, findPreset, matchingPreset, presetParameters, presetSlug } from './presets.js';
 
-// controls= names each quantity's control, the named positions of the
-// selected model, the reset button and the actions (copy link, downloads).
-const CONTROL_NAMES = [...NUMBER_KEYS, 'positions', 'reset', 'actions'];
+// controls= names each quantity's control, each switch (certified), the
+// named positions of the selected model, the reset button and the actions
+// (copy link, downloads).
+const CONTROL_NAMES = [...NUMBER_KEYS, ...FLAG_KEYS, 'positions', 'reset', 'actions'];
 // The view's lists: each a subset of these names, 'all' or 'none'.
 export const LISTS = { controls: CONTROL_NAMES, presets: PRESETS.map(presetSlug) };
 export const DEFAULT_VIEW = Object.freeze({ embed: false, ...LISTS });

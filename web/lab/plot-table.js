@@ -5,14 +5,19 @@
 // input pauses: a few hundred cells laid out again at every slider step
 // would cost more than the plot, for rows no one reads mid-drag. On screen it
 // follows every step. Either way only cells whose text changed are written.
+// A certified band's ends are printed outward, as in the readouts, and the
+// caption says so.
 import { sixDecimals } from './format.js';
 
 const COLUMNS = 4;
 const SETTLE_MS = 600;
+const bandWordsFor = (certified) => (certified ? 'the certified band (each end rounded outward)' : 'the band');
 
-function rowsFor(sweep) {
+// Each row's cells as text: a_des, a_min, a_max, the selected model.
+function rowsFor({ sweep, round }) {
   if (!sweep) return [];
-  return Array.from(sweep.aDes, (x, i) => [x, sweep.lo[i], sweep.hi[i], sweep.selected?.[i]]);
+  const selected = (i) => (sweep.selected ? sixDecimals(sweep.selected[i]) : '—');
+  return Array.from(sweep.aDes, (x, i) => [sixDecimals(x), round.down(sweep.lo[i], 6), round.up(sweep.hi[i], 6), selected(i)]);
 }
 
 function newRow() {
@@ -21,22 +26,21 @@ function newRow() {
   return tr;
 }
 
-export function createPlotTable({ toggle, region }) {
+export function createPlotTable({ toggle, region, bandWords }) {
   const body = region.querySelector('tbody');
   const rows = [];
-  let latest = null;
+  let latest = {};
   let timer = null;
   let filled = false;
 
   function fill() {
     clearTimeout(timer);
     filled = true;
-    const values = rowsFor(latest);
-    while (rows.length > values.length) rows.pop().remove();
-    while (rows.length < values.length) rows.push(body.appendChild(newRow()));
-    values.forEach((row, i) => row.forEach((value, j) => {
+    const texts = rowsFor(latest);
+    while (rows.length > texts.length) rows.pop().remove();
+    while (rows.length < texts.length) rows.push(body.appendChild(newRow()));
+    texts.forEach((row, i) => row.forEach((text, j) => {
       const cell = rows[i].cells[j];
-      const text = value === undefined ? '—' : sixDecimals(value);
       if (cell.textContent !== text) cell.textContent = text;
     }));
   }
@@ -55,8 +59,9 @@ export function createPlotTable({ toggle, region }) {
 
   return {
     // The lab as it opens is filled at once.
-    render({ sweep }) {
-      latest = sweep ?? null;
+    render(result) {
+      latest = result;
+      bandWords.textContent = bandWordsFor(result.certified);
       clearTimeout(timer);
       if (!filled || shown()) fill();
       else timer = setTimeout(fill, SETTLE_MS);

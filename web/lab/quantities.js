@@ -10,9 +10,9 @@ export const POSITION_KEYS = ['sJ', 'sB', 'sD'];
 // The requested-acceleration range of the plot.
 export const SWEEP_KEYS = ['aFrom', 'aTo'];
 export const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS];
-// Switches, booleans in the state (0/1 in the URL). certified waits for the
-// core's certified bounds in the JS API: kept and linked already, so links
-// made now keep their meaning, but not yet computed (the lab says so).
+// Switches, booleans in the state (0/1 in the URL), each with its switch in
+// the controls. certified: the band and the bounds are the core's certified
+// ones, for the numbers as typed, printed outward (evaluate.js, format.js).
 export const FLAG_KEYS = ['certified'];
 
 // Enough points for smooth lines; the core adds the kinks exactly.

@@ -27,10 +27,20 @@ const LAB = `
           <div><dt><kbd>Home</kbd>, <kbd>End</kbd></dt><dd>the slider’s ends</dd></div>
           <div><dt>Number box</dt><dd>type any value; <kbd>↓</kbd> <kbd>↑</kbd> one step</dd></div>
           <div><dt>Named positions</dt><dd>arrows pick one</dd></div>
+          <div><dt>Certified</dt><dd><kbd>Space</kbd> switches it on or off</dd></div>
           <div><dt><kbd>Enter</kbd>, <kbd>Space</kbd></dt><dd>press a button</dd></div>
         </dl>
         <p>After a change, a screen reader hears the new acceleration range once the input pauses.</p>
       </details>
+
+      <fieldset class="group" data-group="rounding">
+        <legend class="group-title">Rounding</legend>
+        <label class="switch" data-part="certified">
+          <input type="checkbox" role="switch" id="certified-switch" aria-describedby="certified-hint">
+          <span>Certified</span>
+        </label>
+        <p class="hint" id="certified-hint">Every end rounded outward, so each interval contains the exact value.</p>
+      </fieldset>
 
       <fieldset class="group" data-group="box">
         <legend class="group-title">Nominal model and its box</legend>
@@ -71,7 +81,6 @@ const LAB = `
       <p id="plot-caption" class="plot-caption" data-part="plot-caption"></p>
       <p id="plot-description" class="visually-hidden" data-part="plot-description"></p>
       <p class="visually-hidden" data-part="announcer" role="status"></p>
-      <p class="note" data-part="mode-note" role="status" hidden></p>
       <p class="note is-error" data-part="global-error" role="alert" hidden></p>
     </div>
 
@@ -92,6 +101,7 @@ const LAB = `
           <div class="readout is-key"><dt>Acceleration range [a<sub>min</sub>, a<sub>max</sub>]</dt><dd data-readout="acceleration"></dd></div>
           <div class="readout"><dt>Worst absolute error</dt><dd data-readout="worst-error"></dd></div>
         </dl>
+        <p class="note certified-note" data-part="certified-note" role="status" hidden></p>
       </div>
 
       <div class="readout-group">
@@ -134,7 +144,7 @@ const LAB = `
         <button type="button" class="data-toggle" data-part="data-toggle" aria-controls="plot-data">Show data</button>
         <div id="plot-data" class="table-scroll visually-hidden" data-part="data-table" role="group" aria-labelledby="plot-data-caption">
           <table>
-            <caption id="plot-data-caption">The plotted values, in rad/s²: the band and the selected model at each requested a<sub>des</sub></caption>
+            <caption id="plot-data-caption">The plotted values, in rad/s²: <span data-part="data-band">the band</span> and the selected model at each requested a<sub>des</sub></caption>
             <thead>
               <tr><th scope="col">a<sub>des</sub></th><th scope="col">a<sub>min</sub></th><th scope="col">a<sub>max</sub></th><th scope="col">selected a</th></tr>
             </thead>
