@@ -46,8 +46,18 @@ seed 1 1 0.2 0.2 0.1 0.2 1 1 0.5 0.5 -0.5 21 -2 2 >"$b/lesson-doubles"
 
 for target in certified batch; do
   echo "fuzz: running ${target}_fuzz for ${FUZZ_SECONDS:-30} s"
+  log="$out/${target}.log"
+  status=0
   "$out/${target}_fuzz" -max_total_time="${FUZZ_SECONDS:-30}" -timeout=10 -print_final_stats=1 \
-    -artifact_prefix="$out/${target}-" "$out/${target}-corpus" 2>&1 | tail -n 6
-  status=${PIPESTATUS[0]}
-  [ "$status" -eq 0 ] || { echo "fuzz: ${target}_fuzz found a problem (status $status)" >&2; exit "$status"; }
+    -artifact_prefix="$out/${target}-" "$out/${target}-corpus" >"$log" 2>&1 || status=$?
+  if [ "$status" -ne 0 ]; then
+    # The finding's message, its stack and the saved input's name (base64 too, for CI logs).
+    tail -n 80 "$log"
+    for crash in "$out/${target}"-crash-* "$out/${target}"-leak-* "$out/${target}"-timeout-*; do
+      if [ -f "$crash" ]; then echo "fuzz: input $crash (base64): $(base64 -w0 "$crash")"; fi
+    done
+    echo "fuzz: ${target}_fuzz found a problem (status $status)" >&2
+    exit "$status"
+  fi
+  tail -n 6 "$log"
 done

@@ -17,6 +17,7 @@
 
 #include "accel/decimal_text.hpp"
 #include "exact_reference.hpp"
+#include "lesson_decimals.hpp"
 
 namespace accel {
 namespace {
@@ -432,16 +433,7 @@ TEST(CertifiedRandom, HundredThousandCasesEncloseAndAreTightest) {
 
 TEST(CertifiedIntervals, DecimalInputsEncloseTheExactDecimalAnswer) {
   // The lesson's defaults typed as decimals: a_max is exactly 1.3/0.8 = 1.625.
-  IntervalParameterSet p;
-  for (const auto& [key, text] : {std::pair{"jHat", "1"},
-                                  {"bHat", "0.2"},
-                                  {"rJ", "0.2"},
-                                  {"rB", "0.1"},
-                                  {"dMax", "0.2"},
-                                  {"v", "1"},
-                                  {"aDes", "1"}}) {
-    ASSERT_TRUE(p.set(key, decimal_interval(text).value()));
-  }
+  const IntervalParameterSet p = test::lesson_decimals();
   const auto b = certified_bounds(p);
   ASSERT_TRUE(b.ok()) << b.error();
   EXPECT_TRUE(ref::at_or_below(b.value().acceleration.lo, mpq_class(7, 12)));

@@ -21,6 +21,7 @@
 #include "cli_run.hpp"
 #include "exact_reference.hpp"
 #include "fixtures.hpp"
+#include "lesson_decimals.hpp"
 
 namespace accel {
 namespace {
@@ -41,21 +42,6 @@ constexpr double kTiny = std::numeric_limits<double>::denorm_min();
 std::string json_number(double x) {
   if (std::isinf(x)) return x > 0 ? "1e999" : "-1e999";
   return shortest_text(x);
-}
-
-// The lesson's parameters typed as decimals, as --certified reads its defaults.
-IntervalParameterSet lesson_decimals(const char* a_des) {
-  IntervalParameterSet p;
-  for (const auto& [key, text] : {std::pair{"jHat", "1"},
-                                  {"bHat", "0.2"},
-                                  {"rJ", "0.2"},
-                                  {"rB", "0.1"},
-                                  {"dMax", "0.2"},
-                                  {"v", "1"},
-                                  {"aDes", a_des}}) {
-    EXPECT_FALSE(p.set_decimal(key, text));
-  }
-  return p;
 }
 
 TEST(CliCertified, ReportIsTheReadmeExampleByteForByte) {
@@ -120,7 +106,7 @@ TEST(CliCertified, JsonHasEveryEndAsTheCoresDouble) {
   ASSERT_EQ(run.status, 0) << run.err;
   ASSERT_EQ(lines_of(run.out).size(), 1u);
   const auto json = parse_answer(run.out);
-  const CertifiedBounds b = certified_bounds(lesson_decimals("-1")).value();
+  const CertifiedBounds b = certified_bounds(test::lesson_decimals("-1")).value();
   std::vector<std::string> keys;
   for (const auto& [key, value] : json.items()) keys.push_back(key);
   EXPECT_EQ(keys, (std::vector<std::string>{"acceleration", "box", "candidates", "numerator",

@@ -1,7 +1,8 @@
 // Prints a digest of certified results over deterministic inputs, so that
 // scripts/certified-digest.sh can check that native code and WebAssembly give
 // the same bits: every magnitude from subnormal to near overflow, both forms,
-// both commands, decimal inputs, decimal intervals and outward formatting.
+// both commands, decimal inputs, decimal intervals, outward formatting, the
+// box's hull and certified bands.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -53,8 +54,20 @@ void mix(const accel::Result<accel::CertifiedBounds>& result) {
     mix(c.acceleration.hi);
     mix(std::uint64_t{c.attains_min} * 2 + c.attains_max);
   }
+  for (const accel::Interval& range : {b.box.inertia, b.box.damping, b.box.disturbance}) {
+    mix(range.lo);
+    mix(range.hi);
+  }
   mix(std::uint64_t{b.tightest});
   mix(accel::format_outward(b.acceleration, 6));
+}
+
+void mix(const accel::Result<accel::Band>& result) {
+  if (!result.ok()) return mix(result.error());
+  for (const auto* line : {&result.value().a_des, &result.value().a_min, &result.value().a_max,
+                           &result.value().selected}) {
+    for (const double x : *line) mix(x);
+  }
 }
 
 // A positive double of one of four kinds: lesson-like, moderate, any finite
@@ -115,6 +128,16 @@ int main() {
       p.set(key, accel::decimal_interval(decimal_text(std::string(key) == "v")).value());
     }
     mix(certified_bounds(p));
+  }
+  // Bands over every magnitude, the request varied by the sweep.
+  for (int i = 0; i < 500; ++i) {
+    ParameterSet p = doubles(i);
+    p.a_des.reset();
+    p.torque.reset();
+    const double from = signed_value(i % 4);
+    const accel::SweepRange range{from, from + positive(i % 4), 21};
+    const accel::JointModel model{positive(i % 4), positive(i % 4), signed_value(i % 4)};
+    mix(certified_sweep_band(IntervalParameterSet::points(p), range, model));
   }
   for (int i = 0; i < 5'000; ++i) {
     const std::uint64_t digits = next() % 1'000'000'007;
