@@ -13,14 +13,14 @@ import { brotliCompressSync, constants, gzipSync } from 'node:zlib';
 import { SITE_DIR, startServer } from '../scripts/serve.mjs';
 import { BUNDLE_OPTIONS } from '../scripts/single-file.mjs';
 import { VIEWPORTS, startLab } from '../tests/browser/harness.mjs';
-import { QUANTITIES, SWEEP_POINTS } from '../web/lab/quantities.js';
+import { QUANTITIES, SWEEP_POINTS } from '../web/lab/state/quantities.js';
 import { pageTables } from './page_tables.mjs';
 import { median } from './timing.mjs';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 const out = `${root}build/bench/`;
 // The page's bundle entry, as scripts/build-site.mjs builds build/site/lab.js.
-const entry = `${root}web/lab/main.js`;
+const entry = `${root}web/lab/entry/main.js`;
 const MOVES = 300;
 const WARMUP_MOVES = 30;
 const COLD_LOADS = 7;

@@ -19,7 +19,7 @@ const out = `${site}.next`;
 await rm(out, { recursive: true, force: true });
 await mkdir(out, { recursive: true });
 for (const [entry, outfile] of [['main.js', 'lab.js'], ['mount-lab.js', 'accel-lab.js']]) {
-  await build({ ...BUNDLE_OPTIONS, entryPoints: [`${root}web/lab/${entry}`], outfile: `${out}/${outfile}`, sourcemap: true });
+  await build({ ...BUNDLE_OPTIONS, entryPoints: [`${root}web/lab/entry/${entry}`], outfile: `${out}/${outfile}`, sourcemap: true });
 }
 await cp(`${root}public`, out, { recursive: true });
 await cp(`${root}build/wasm/accel_core.wasm`, `${out}/accel_core.wasm`);

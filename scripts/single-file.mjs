@@ -40,7 +40,7 @@ export async function buildSingleFile(root, outFile) {
   const publicFile = (name) => readFile(`${root}public/${name}`, 'utf8');
   const bundled = await build({
     ...BUNDLE_OPTIONS,
-    entryPoints: [`${root}web/lab/single-file.js`],
+    entryPoints: [`${root}web/lab/entry/single-file.js`],
     loader: { '.wasm': 'binary' },
     write: false,
   });

@@ -180,18 +180,19 @@ test('an embed acts on no message its host or anyone posts to it', async () => {
 });
 
 test('the lab parses no HTML but its own templates', async () => {
-  const folders = ['web/lab/', 'public/'];
+  // Every page module, wherever it sits under web/, and the static pages.
+  const folders = ['web/', 'public/'];
   const sinks = /innerHTML|outerHTML|insertAdjacentHTML|document\.write|createContextualFragment|DOMParser|srcdoc|new Function|\beval\(|setAttribute\(\s*['"]on/g;
   const found = [];
   for (const folder of folders) {
     const root = new URL(`../../${folder}`, import.meta.url);
-    for (const name of (await readdir(root)).filter((file) => file.endsWith('.js'))) {
+    for (const name of (await readdir(root, { recursive: true })).filter((file) => /\.m?js$/.test(file))) {
       const text = await readFile(new URL(name, root), 'utf8');
       for (const match of text.matchAll(sinks)) found.push(`${folder}${name}: ${match[0]}`);
     }
   }
   // template.js parses its two constant templates, once.
-  assert.deepEqual(found, ['web/lab/template.js: innerHTML']);
-  const template = await readFile(new URL('../../web/lab/template.js', import.meta.url), 'utf8');
+  assert.deepEqual(found, ['web/lab/views/template.js: innerHTML']);
+  const template = await readFile(new URL('../../web/lab/views/template.js', import.meta.url), 'utf8');
   assert.match(template, /Object\.entries\(\{ lab: LAB, control: CONTROL \}\)/);
 });

@@ -3,7 +3,7 @@
 // the core's message when the value breaks a rule. The sliders' keys and
 // drags go through slider-steps.js.
 import { decimalsOf, fixedText, spoken } from './format.js';
-import { QUANTITIES } from './quantities.js';
+import { QUANTITIES } from '../state/quantities.js';
 import { fineStep, inputTarget, keyTarget } from './slider-steps.js';
 import { createControlMarkup } from './template.js';
 

@@ -2,8 +2,8 @@
 // plot's caption (also read when printing or embedded with no controls), the
 // PNG's subtitle and the names of downloaded files. Values are the state's,
 // as entered: the page computes nothing of the bound itself.
-import { describeCase, presetSlug } from './presets.js';
-import { FLAG_KEYS, UNIT_TEXT } from './quantities.js';
+import { describeCase, presetSlug } from '../state/presets.js';
+import { FLAG_KEYS, UNIT_TEXT } from '../state/quantities.js';
 
 // "Ĵ = 1 ± 0.2 kg·m², B̂ = 0.2 ± 0.1 N·m·s/rad, |d| ≤ 0.2 N·m, v = 1 rad/s"
 export function caseSentence(state) {

@@ -4,22 +4,22 @@
 // share only the core, whose calls are pure. The page, the embed, the single
 // file and every host page mount labs this way. This module is also the
 // mount API's bundle entry (build/site/accel-lab.js).
-import { createActions } from './actions.js';
-import { createAnnouncer } from './announcer.js';
-import { createChart } from './chart.js';
-import { createChoices } from './choices.js';
-import { createControls } from './controls.js';
-import { sharedCore } from './core.js';
-import { evaluate } from './evaluate.js';
-import { showNote } from './note.js';
-import { applyState, publicState, readOptions } from './options.js';
-import { createPlotTable } from './plot-table.js';
-import { FLAG_KEYS } from './quantities.js';
-import { createReadouts } from './readouts.js';
-import { createState } from './state.js';
-import { createSwitches } from './switches.js';
-import { createLabMarkup } from './template.js';
-import { queryFor } from './url.js';
+import { createActions } from '../exports/actions.js';
+import { createAnnouncer } from '../views/announcer.js';
+import { createChart } from '../views/chart.js';
+import { createChoices } from '../views/choices.js';
+import { createControls } from '../views/controls.js';
+import { sharedCore } from '../state/core.js';
+import { evaluate } from '../state/evaluate.js';
+import { showNote } from '../views/note.js';
+import { applyState, publicState, readOptions } from '../state/options.js';
+import { createPlotTable } from '../views/plot-table.js';
+import { FLAG_KEYS } from '../state/quantities.js';
+import { createReadouts } from '../views/readouts.js';
+import { createState } from '../state/state.js';
+import { createSwitches } from '../views/switches.js';
+import { createLabMarkup } from '../views/template.js';
+import { queryFor } from '../state/url.js';
 
 // Where each quantity's control sits, in order.
 const CONTROL_GROUPS = {

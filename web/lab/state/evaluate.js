@@ -3,8 +3,8 @@
 // certified mode the band and the bounds are the core's certified ones and
 // are printed outward; the selected model stays plain, since one model's
 // acceleration is a value, not a bound.
-import { AccelInputError } from '../api/index.mjs';
-import { NEAREST, outward } from './format.js';
+import { AccelInputError } from '../../api/index.mjs';
+import { NEAREST, outward } from '../views/format.js';
 import { NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
 
 // The core's messages use the lesson's symbols ("J_min = Jhat - rJ must be

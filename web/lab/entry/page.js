@@ -3,8 +3,8 @@
 // embed=1 it is a compact figure for an iframe that tells its host its height.
 import { reportHeight } from './embed-height.js';
 import { mountLab } from './mount-lab.js';
-import { showNote } from './note.js';
-import { createUrlWriter, ignoredNote, readQuery } from './url.js';
+import { showNote } from '../views/note.js';
+import { createUrlWriter, ignoredNote, readQuery } from '../state/url.js';
 
 // The page's address without its query, which the lab's links replace.
 function pageAddress() {

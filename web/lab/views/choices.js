@@ -2,8 +2,8 @@
 // the reset button, each only if the view shows it. Which one is active is
 // read back from the state, so a slider that leaves a preset also releases
 // its button, and a preset set by a link lights its button up.
-import { INITIAL_STATE } from './quantities.js';
-import { POSITIONS, PRESETS, matchingPosition, matchingPreset, presetParameters, presetSlug } from './presets.js';
+import { INITIAL_STATE } from '../state/quantities.js';
+import { POSITIONS, PRESETS, matchingPosition, matchingPreset, presetParameters, presetSlug } from '../state/presets.js';
 
 // presets: the slugs of the buttons to show. radioName groups the radios of
 // this lab only: radios with one name form one group across the document.

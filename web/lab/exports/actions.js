@@ -2,7 +2,7 @@
 // the band (CSV). Each acts on the state and result on screen, so a file
 // always shows what the student sees; the downloads are off while there is
 // no band to export.
-import { caseFileStem } from './case-text.js';
+import { caseFileStem } from '../views/case-text.js';
 import { sweepCsv } from './csv.js';
 import { figurePng } from './figure-png.js';
 

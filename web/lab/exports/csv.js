@@ -6,7 +6,7 @@
 // a_min and a_max are the certified ends, full doubles, not the six-decimal
 // text on screen. Units are ASCII because a spreadsheet may not read the file
 // as UTF-8.
-import { PARAMETER_KEYS, QUANTITIES, UNIT_ASCII } from './quantities.js';
+import { PARAMETER_KEYS, QUANTITIES, UNIT_ASCII } from '../state/quantities.js';
 
 const COLUMNS = ['a_des', 'a_min', 'a_max', 'nominal', 'selected'];
 

@@ -1,6 +1,6 @@
 // One core for every lab on the page: its functions are pure, so labs can
 // share it, and the WebAssembly is fetched and compiled once.
-import { loadCore } from '../api/index.mjs';
+import { loadCore } from '../../api/index.mjs';
 
 // Beside the bundle this module ends up in, so a site works from any folder.
 let source = { wasmUrl: new URL('accel_core.wasm', import.meta.url).href };

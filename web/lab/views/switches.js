@@ -3,7 +3,7 @@
 // Each sets its flag in the state and is read back from it, so a link, the
 // reset or setState moves the switch too. A view without a switch leaves its
 // flag as the state has it.
-import { FLAG_KEYS } from './quantities.js';
+import { FLAG_KEYS } from '../state/quantities.js';
 
 // partOf(name): the part named after the flag (its label), or null.
 export function createSwitches(partOf, state) {

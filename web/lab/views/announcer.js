@@ -7,7 +7,7 @@
 // ..., worst error at most 0.626"). Errors are not repeated here: the
 // message beside the control is an alert of its own.
 import { fixedText, spoken } from './format.js';
-import { UNIT_SPOKEN } from './quantities.js';
+import { UNIT_SPOKEN } from '../state/quantities.js';
 
 const SETTLE_MS = 600;
 

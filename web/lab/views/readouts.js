@@ -4,7 +4,7 @@
 // In certified mode every bound is an interval printed outward (the torque
 // and the candidates too) and the worst error an upper bound; a note says
 // what that means.
-import { UNIT_TEXT } from './quantities.js';
+import { UNIT_TEXT } from '../state/quantities.js';
 import { boundText, intervalText, quantityText, withUnit } from './format.js';
 import { showNote } from './note.js';
 

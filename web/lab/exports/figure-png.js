@@ -4,7 +4,7 @@
 // palette whatever the screen's: a transparent PNG loses its dark text on a
 // dark slide or in a dark-mode viewer.
 import { Legend } from 'chart.js';
-import { buildChart, captionLines, paletteOf, plot } from './chart.js';
+import { buildChart, captionLines, paletteOf, plot } from '../views/chart.js';
 
 const TITLE = 'Acceleration band of a robot joint under model uncertainty';
 const SIZE = { width: 960, height: 600 };

@@ -11,7 +11,7 @@ import {
 } from 'chart.js';
 import { caseSentence } from './case-text.js';
 import { intervalText, quantityText, sixDecimals } from './format.js';
-import { UNIT_TEXT } from './quantities.js';
+import { UNIT_TEXT } from '../state/quantities.js';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title, SubTitle);
 
