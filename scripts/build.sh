@@ -12,4 +12,4 @@ export NODE_PATH=/usr/share/nodejs
 emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/wasm -j "$(nproc)"
 
-if [ -f scripts/build-site.mjs ]; then node scripts/build-site.mjs; fi
+node scripts/build-site.mjs

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The one test command (npm test): installs what is missing, builds, and runs
-# every suite: C++ (CTest), Node (the JS API) and the browser (Chromium).
+# every suite: C++ (CTest), the native-vs-WebAssembly digest, the fuzzers,
+# Node (the JS API) and the browser (Chromium). Each suite alone, after a
+# build: npm run test:cpp, test:node, test:browser.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,22 +14,16 @@ git ls-files -z -- '*.cpp' '*.hpp' | xargs -0 -r clang-format --dry-run --Werror
 bash scripts/build.sh
 
 echo "== C++ tests (ctest)"
-ctest --test-dir build --output-on-failure
+npm run --silent test:cpp
 
 echo "== Certified bounds: the same bits natively and in WebAssembly"
 bash scripts/certified-digest.sh
 
 echo "== Fuzzing under AddressSanitizer and UndefinedBehaviorSanitizer (bounded)"
-FUZZ_SECONDS="${FUZZ_SECONDS:-30}" bash scripts/fuzz.sh
+bash scripts/fuzz.sh
 
-shopt -s nullglob
-node_tests=(tests/node/*.test.mjs)
-if [ ${#node_tests[@]} -gt 0 ]; then
-  echo "== Node tests (JS API)"
-  node --test "${node_tests[@]}"
-fi
-browser_tests=(tests/browser/*.test.mjs)
-if [ ${#browser_tests[@]} -gt 0 ]; then
-  echo "== Browser tests (Chromium)"
-  node --test --test-concurrency=1 "${browser_tests[@]}"
-fi
+echo "== Node tests (JS API)"
+npm run --silent test:node
+
+echo "== Browser tests (Chromium)"
+npm run --silent test:browser

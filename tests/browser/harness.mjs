@@ -1,5 +1,6 @@
 // Shared by the browser tests: the project's own server on a free port,
-// Debian's Chromium through playwright-core, pages that record every console
+// Chromium through playwright-core (Debian's /usr/bin/chromium, or the one the
+// CHROMIUM environment variable names), pages that record every console
 // error and every request to another origin, and the readouts as data.
 import { mkdir, readFile } from 'node:fs/promises';
 import { createServer } from 'node:http';
@@ -26,7 +27,7 @@ export const core = await loadCore();
 export async function startLab({ args = [] } = {}) {
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
       '--disable-component-update', '--no-first-run', ...args],
   });
