@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <concepts>
+#include <limits>
 #include <string>
 #include <string_view>
 
 #include "accel/number_text.hpp"
+#include "request_grid.hpp"
 
 namespace accel {
 namespace {
@@ -88,26 +90,35 @@ double zero_crossing(const ModelFamily& family, double velocity, double offset) 
   return -(family.b_hat * velocity + offset) / family.j_hat;
 }
 
+// How far a computed zero crossing may lie from the exact one: a few roundings
+// of the largest term that enters it. A grid point within this of a kink is
+// that kink, so the band holds it once (-0.3, not also -0.30000000000000004).
+double crossing_slack(const ModelFamily& family, double velocity) {
+  const double damping = std::max(std::abs(family.damping.lo), std::abs(family.damping.hi));
+  const double disturbance =
+      std::max(std::abs(family.disturbance.lo), std::abs(family.disturbance.hi));
+  const double terms =
+      std::abs(family.b_hat * velocity) + damping * std::abs(velocity) + disturbance;
+  return 8 * std::numeric_limits<double>::epsilon() * terms / family.j_hat;
+}
+
 // The evenly spaced requests and the kinks between them, in order. The grid
 // is sorted already (rounding is monotone), so each kink goes in at its place
 // instead of sorting the whole.
 std::vector<double> band_requests(const ModelFamily& family, double velocity,
                                   const SweepRange& range) {
-  std::vector<double> a_des;
+  std::vector<double> a_des = request_grid(range.from, range.to, range.points);
   a_des.reserve(range.points + 2);
-  a_des.resize(range.points);
-  const double step = (range.to - range.from) / (range.points - 1);
-  // A step rounded up (as among subnormals) must not carry a point past the end.
-  for (int i = 0; i + 1 < range.points; ++i) a_des[i] = std::min(range.from + step * i, range.to);
-  a_des.back() = range.to;
   const Interval zero_torque_numerator = numerator_range(family, 0, velocity);
+  const double slack = crossing_slack(family, velocity);
   for (const double kink : {zero_crossing(family, velocity, zero_torque_numerator.lo),
                             zero_crossing(family, velocity, zero_torque_numerator.hi)}) {
-    if (kink > range.from && kink < range.to) {
-      a_des.insert(std::lower_bound(a_des.begin(), a_des.end(), kink), kink);
-    }
+    if (!(kink > range.from && kink < range.to)) continue;
+    const auto at = std::lower_bound(a_des.begin(), a_des.end(), kink);
+    const bool on_grid = *at - kink <= slack || kink - *(at - 1) <= slack;
+    if (!on_grid) a_des.insert(at, kink);
   }
-  // Neighbouring requests may round to the same double, or a kink meet a point.
+  // Neighbouring requests may round to the same double.
   a_des.erase(std::unique(a_des.begin(), a_des.end()), a_des.end());
   return a_des;
 }

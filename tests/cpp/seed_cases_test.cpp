@@ -1,10 +1,15 @@
 // Every number of the lesson, from the shared fixture, through the C++ core.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <vector>
 
 #include "accel/bounds.hpp"
+#include "accel/number_text.hpp"
 #include "accel/parameters.hpp"
 #include "fixtures.hpp"
 
@@ -182,6 +187,44 @@ TEST(Sweep, HoldsTheKinksAndAgreesWithThePointBounds) {
   }
   EXPECT_EQ(b.a_des.front(), -2);
   EXPECT_EQ(b.a_des.back(), 2);
+}
+
+// The double strtod reads for hundredths / 100 written as a decimal ("-1.86").
+double hundredths(int n) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%s%d.%02d", n < 0 ? "-" : "", std::abs(n) / 100,
+                std::abs(n) % 100);
+  return std::strtod(text, nullptr);
+}
+
+TEST(Sweep, EachRequestIsTheDoubleNearestToItsDecimal) {
+  // The page's sweep, -2 to 2 in steps of 0.02: -1.86, not -1.8599999999999999.
+  // Both kinks (a_des = -0.3, 0.3) are grid points, so they appear once each.
+  const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
+  const auto band = sweep_band(f, 1.0, {-2, 2, 201});
+  ASSERT_TRUE(band.ok()) << band.error();
+  const std::vector<double>& a = band.value().a_des;
+  ASSERT_EQ(a.size(), 201u);
+  for (int i = 0; i < 201; ++i) EXPECT_EQ(a[i], hundredths(-200 + 2 * i)) << i;
+  EXPECT_EQ(shortest_text(a[7]), "-1.86");
+  EXPECT_EQ(std::count(a.begin(), a.end(), -0.3), 1);
+  EXPECT_EQ(std::count(a.begin(), a.end(), 0.3), 1);
+  // At the kinks one end of the band is zero, up to the rounding of the request.
+  EXPECT_NEAR(band.value().a_max[85], 0, 1e-15);
+  EXPECT_NEAR(band.value().a_min[115], 0, 1e-15);
+  // Endpoints that are no doubles: 0.1 to 0.7 in steps of 0.1.
+  const auto tenths = sweep_band(f, -2.0, {0.1, 0.7, 7});
+  ASSERT_TRUE(tenths.ok()) << tenths.error();
+  EXPECT_EQ(tenths.value().a_des, (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}));
+}
+
+TEST(Sweep, AKinkOffTheGridIsAddedAtItsPlace) {
+  // Steps of 0.5 from -1.3: -0.3 is a grid point, the kink at 0.3 is not.
+  const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
+  const auto band = sweep_band(f, 1.0, {-1.3, 2.7, 9});
+  ASSERT_TRUE(band.ok()) << band.error();
+  EXPECT_EQ(band.value().a_des,
+            (std::vector<double>{-1.3, -0.8, -0.3, 0.2, 0.3, 0.7, 1.2, 1.7, 2.2, 2.7}));
 }
 
 TEST(Sweep, StaysOrderedWhenTheStepRoundsUp) {

@@ -30,11 +30,14 @@ function assertBand(params, range, band) {
   for (let i = 1; i < aDes.length; ++i) assert.ok(aDes[i - 1] < aDes[i], `aDes rises at ${i}`);
   for (let i = 0; i < aDes.length; ++i) assert.ok(lo[i] <= hi[i], `lo <= hi at ${aDes[i]}`);
   assert.deepEqual(nominal, aDes);
-  // The grid, plus the kinks that fall between its points.
+  // The grid, plus the kinks that fall between its points; a kink that is a
+  // grid point up to its rounding is that point, so no two requests are that close.
   assert.ok(aDes.length >= range.points && aDes.length <= range.points + 2);
+  const near = (a, b) => Math.abs(a - b) <= 1e-15 * (1 + Math.abs(b));
   for (const kink of kinks(params)) {
-    if (kink > range.from && kink < range.to) assert.ok(aDes.includes(kink), `kink ${kink}`);
+    if (kink > range.from && kink < range.to) assert.ok(aDes.some((a) => near(a, kink)), `kink ${kink}`);
   }
+  for (let i = 1; i < aDes.length; ++i) assert.ok(!near(aDes[i - 1], aDes[i]), `${aDes[i - 1]} and ${aDes[i]}`);
 }
 
 for (const v of [1, -2, 0]) {
@@ -58,6 +61,19 @@ test('the kinks of the default box are at a_des = -0.3 and +0.3', () => {
   // tau = -0.1 at -0.3 gives N_max = -0.1 - 0.1 + 0.2 = 0; tau = 0.5 at +0.3, N_min = 0.5 - 0.3 - 0.2.
   assert.equal(sixDecimals(hi[2]), '0.000000');
   assert.equal(sixDecimals(lo[4]), '0.000000');
+});
+
+test('each request is the double nearest to its decimal: -1.86, not -1.8599999999999999', () => {
+  // The page's sweep: -2 to 2 in steps of 0.02, where both kinks (-0.3, 0.3) are grid points.
+  const { aDes } = core.sweep(defaults, { from: -2, to: 2, points: 201 });
+  assert.equal(aDes.length, 201);
+  for (let i = 0; i < 201; ++i) assert.equal(aDes[i], Number((-2 + 0.02 * i).toFixed(2)), `request ${i}`);
+  assert.equal(String(aDes[7]), '-1.86');
+  assert.deepEqual([...aDes].filter((a) => Math.abs(Math.abs(a) - 0.3) < 1e-9), [-0.3, 0.3]);
+  // Endpoints that are no doubles: every request is its decimal's double.
+  assert.deepEqual([...core.sweep(defaults, { from: 0.1, to: 0.7, points: 7 }).aDes], [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7]);
+  assert.deepEqual([...core.sweep(defaults, { from: -1.3, to: 2.7, points: 9 }).aDes],
+    [-1.3, -0.8, -0.3, 0.2, 0.3, 0.7, 1.2, 1.7, 2.2, 2.7]);
 });
 
 test('aDes and torque in the parameters are ignored; the selected line only with a model', () => {

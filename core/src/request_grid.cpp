@@ -1,0 +1,96 @@
+#include "request_grid.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include "accel/number_text.hpp"
+
+namespace accel {
+namespace {
+
+// Integers up to 2^53 in magnitude are doubles exactly.
+constexpr std::int64_t kExact = std::int64_t{1} << 53;
+
+// mantissa 10^exponent, the value of a decimal with no trailing zeros.
+struct Decimal {
+  std::int64_t mantissa;
+  int exponent;
+};
+
+// The shortest round-trip text of a finite double ("-1.86", "2", "1e-07",
+// "1.5e+20") as a Decimal; it has at most 17 digits, so the mantissa fits.
+Decimal decimal_of(double x) {
+  const std::string text = shortest_text(x);
+  Decimal d{0, 0};
+  std::size_t i = text[0] == '-' ? 1 : 0;
+  int fraction_digits = 0;
+  bool point = false;
+  for (; i < text.size() && text[i] != 'e'; ++i) {
+    if (text[i] == '.') {
+      point = true;
+      continue;
+    }
+    d.mantissa = d.mantissa * 10 + (text[i] - '0');
+    if (point) ++fraction_digits;
+  }
+  if (i < text.size()) d.exponent = std::atoi(text.c_str() + i + 1);
+  d.exponent -= fraction_digits;
+  if (text[0] == '-') d.mantissa = -d.mantissa;
+  for (; d.mantissa != 0 && d.mantissa % 10 == 0; d.mantissa /= 10) ++d.exponent;
+  return d;
+}
+
+// n 10^k, or nothing once its magnitude would pass limit.
+std::optional<std::int64_t> scaled(std::int64_t n, int k, std::int64_t limit) {
+  for (; k > 0; --k) {
+    if (std::abs(n) > limit / 10) return std::nullopt;
+    n *= 10;
+  }
+  if (std::abs(n) > limit) return std::nullopt;
+  return n;
+}
+
+// from = F / S and to = T / S with integers F, T and S = 10^k.
+struct Fraction {
+  std::int64_t from;
+  std::int64_t to;
+  std::int64_t scale;
+};
+
+// The endpoints over one power of ten, each numerator small enough that
+// F (n - 1 - i) + T i stays within 2^53, and the divisor S (n - 1) too.
+std::optional<Fraction> exact_endpoints(double from, double to, std::int64_t steps) {
+  const Decimal f = decimal_of(from);
+  const Decimal t = decimal_of(to);
+  const int exponent = std::min({f.exponent, t.exponent, 0});
+  const std::int64_t limit = kExact / steps;
+  const auto numerator_from = scaled(f.mantissa, f.exponent - exponent, limit);
+  const auto numerator_to = scaled(t.mantissa, t.exponent - exponent, limit);
+  const auto scale = scaled(1, -exponent, limit);
+  if (!numerator_from || !numerator_to || !scale) return std::nullopt;
+  return Fraction{*numerator_from, *numerator_to, *scale};
+}
+
+}  // namespace
+
+std::vector<double> request_grid(double from, double to, int points) {
+  std::vector<double> grid(points);
+  const std::int64_t steps = points - 1;
+  if (const auto exact = exact_endpoints(from, to, steps)) {
+    const auto divisor = static_cast<double>(exact->scale * steps);
+    for (std::int64_t i = 0; i < points; ++i) {
+      grid[i] = static_cast<double>(exact->from * (steps - i) + exact->to * i) / divisor;
+    }
+    return grid;
+  }
+  const double step = (to - from) / static_cast<double>(steps);
+  // A step rounded up (as among subnormals) must not carry a point past the end.
+  for (std::int64_t i = 0; i < steps; ++i) grid[i] = std::min(from + step * i, to);
+  grid.back() = to;
+  return grid;
+}
+
+}  // namespace accel
