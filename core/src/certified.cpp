@@ -480,7 +480,9 @@ CertifiedBounds bound(const Hull& h, Arithmetic& a, const VelocityTerms<Arithmet
     } else {
       b.torque = h.torque;
     }
-    b.numerator = {a.down(n_min.first), a.up(n_max.second)};
+    b.numerator_ends = {{a.down(n_min.first), a.up(n_min.second)},
+                        {a.down(n_max.first), a.up(n_max.second)}};
+    b.numerator = {b.numerator_ends.min.lo, b.numerator_ends.max.hi};
   }
 
   // floor and ceil are monotone: the extreme floors and ceils of the
@@ -501,17 +503,6 @@ CertifiedBounds bound(const Hull& h, Arithmetic& a, const VelocityTerms<Arithmet
     }
   }
 
-  // a_max - a_des and a_des - a_min, at their largest: a_max is N_max/J at
-  // the hull's N_max and one of its J ends, a_min likewise.
-  if (scope == Scope::everything && h.a_des) {
-    double worst = -kInf;
-    for (const DoubleSum<2>* j : {&h.inertia.lo.min, &h.inertia.hi.max}) {
-      worst = std::max(
-          {worst, a.up(n_max.second, *j, h.a_des->lo), -a.down(n_min.first, *j, h.a_des->hi)});
-    }
-    b.worst_error = worst;
-  }
-
   double min_hi = kInf;
   double max_lo = -kInf;
   for (const auto& c : b.candidates) {
@@ -521,6 +512,25 @@ CertifiedBounds bound(const Hull& h, Arithmetic& a, const VelocityTerms<Arithmet
   for (auto& c : b.candidates) {
     c.attains_min = c.acceleration.lo <= min_hi;
     c.attains_max = c.acceleration.hi >= max_lo;
+  }
+  // a_min is the least candidate, so at most the least candidate's upper
+  // end; a_max likewise at least the greatest lower end.
+  b.acceleration_ends = {{b.acceleration.lo, min_hi}, {max_lo, b.acceleration.hi}};
+
+  // a_max - a_des and a_des - a_min, at their largest: a_max is N_max/J at
+  // the hull's N_max and one of its J ends, a_min likewise.
+  if (scope == Scope::everything && h.a_des) {
+    double worst = -kInf;
+    for (const DoubleSum<2>* j : {&h.inertia.lo.min, &h.inertia.hi.max}) {
+      worst = std::max(
+          {worst, a.up(n_max.second, *j, h.a_des->lo), -a.down(n_min.first, *j, h.a_des->hi)});
+    }
+    b.worst_error = worst;
+    // Rounded to nearest, then one ulp down: below the exact difference. An
+    // absolute value is at least 0 too.
+    const double at_least = std::max({0.0, std::nextafter(max_lo - h.a_des->hi, -kInf),
+                                      std::nextafter(h.a_des->lo - min_hi, -kInf)});
+    b.worst_error_enclosure = Interval{at_least, worst};
   }
   return b;
 }
@@ -598,7 +608,12 @@ Result<CertifiedBounds> certified_bounds(const IntervalParameterSet& parameters)
   const auto outward = [&](const auto& r) {
     return Interval{enclosing.sum(r.lo.min).lo, enclosing.sum(r.hi.max).hi};
   };
-  b.box = {outward(h.inertia), outward(h.damping), outward(h.disturbance)};
+  const auto ends = [&](const auto& r) {
+    return EnclosedEnds{{enclosing.sum(r.lo.min).lo, enclosing.sum(r.lo.max).hi},
+                        {enclosing.sum(r.hi.min).lo, enclosing.sum(r.hi.max).hi}};
+  };
+  b.box = {outward(h.inertia), outward(h.damping), outward(h.disturbance),
+           ends(h.inertia),    ends(h.damping),    ends(h.disturbance)};
   return b;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace accel {
@@ -150,29 +151,57 @@ std::string increment(std::string digits) {
   return "1" + digits;
 }
 
-std::string format_rounded(double value, int decimals, bool upward) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  const Decimal d = exact_decimal(value);
+enum class Rounding { down, up, nearest };
+
+// |d| / 10^unit rounded to an integer by `rounding` (down and up meaning
+// toward -inf and +inf for d's sign), as decimal digits ("" for zero).
+std::string rounded_units(const Decimal& d, long long unit, Rounding rounding) {
+  const long long shift = d.exponent - unit;
+  if (shift >= 0) return d.digits.empty() ? "" : d.digits + std::string(shift, '0');
+  const auto drop = static_cast<std::size_t>(-shift);
+  const std::size_t size = d.digits.size();
+  const std::string kept = drop < size ? d.digits.substr(0, size - drop) : "";
+  if (d.digits.empty()) return kept;
+  // Something nonzero is dropped; its first digit decides a rounding to nearest.
+  const char first_dropped = drop <= size ? d.digits[size - drop] : '0';
+  const bool away = rounding == Rounding::nearest ? first_dropped >= '5'
+                                                  : (rounding == Rounding::up) != d.negative;
+  return away ? increment(kept) : kept;
+}
+
+std::string fixed_text(const Decimal& d, int decimals, Rounding rounding) {
   const auto k = static_cast<std::size_t>(std::max(decimals, 0));
-  // |value| 10^k truncated to an integer, and whether that dropped anything.
-  const long long shift = d.exponent + static_cast<long long>(k);
-  std::string scaled;
-  bool dropped = false;
-  if (shift >= 0) {
-    scaled = d.digits + std::string(d.digits.empty() ? 0 : shift, '0');
-  } else {
-    const auto drop = static_cast<std::size_t>(-shift);
-    scaled = drop < d.digits.size() ? d.digits.substr(0, d.digits.size() - drop) : "";
-    dropped = !d.digits.empty();
-  }
-  const bool negative = d.negative && !d.digits.empty();
-  if (dropped && upward != negative) scaled = increment(scaled);  // away from zero
+  std::string scaled = rounded_units(d, -static_cast<long long>(k), rounding);
   const bool zero = scaled.find_first_not_of('0') == std::string::npos;
   if (scaled.size() <= k) scaled.insert(0, k + 1 - scaled.size(), '0');
   if (k > 0) scaled.insert(scaled.size() - k, 1, '.');
-  if (negative && !zero) scaled.insert(0, 1, '-');
+  if (d.negative && !zero) scaled.insert(0, 1, '-');
   return scaled;
+}
+
+// m.mmmmmme+XX with `decimals` digits after the mantissa's point.
+std::string scientific_text(const Decimal& d, int decimals, Rounding rounding) {
+  if (d.digits.empty()) return fixed_text(d, decimals, rounding) + "e+00";
+  const auto k = static_cast<std::size_t>(std::max(decimals, 0));
+  long long exponent = static_cast<long long>(d.digits.size()) + d.exponent - 1;
+  std::string mantissa = rounded_units(d, exponent - static_cast<long long>(k), rounding);
+  if (mantissa.size() > k + 1) {  // rounded up to the next power of ten
+    mantissa.pop_back();
+    ++exponent;
+  }
+  std::string text = d.negative ? "-" : "";
+  text += mantissa[0];
+  if (k > 0) text.append(".").append(mantissa, 1);
+  const std::string power = std::to_string(std::llabs(exponent));
+  return text.append(exponent < 0 ? "e-" : "e+").append(power.size() < 2 ? "0" : "").append(power);
+}
+
+std::string format_rounded(double value, int decimals, Rounding rounding, Notation notation) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  const Decimal d = exact_decimal(value);
+  return notation == Notation::fixed ? fixed_text(d, decimals, rounding)
+                                     : scientific_text(d, decimals, rounding);
 }
 
 }  // namespace
@@ -198,20 +227,44 @@ Result<Interval> decimal_interval(std::string_view text) {
   return Interval{r, up(r)};
 }
 
-std::string format_down(double value, int decimals) {
-  return format_rounded(value, decimals, false);
+Notation notation_for(Interval interval) {
+  const double largest = std::max(std::fabs(interval.lo), std::fabs(interval.hi));
+  const bool holds_zero = interval.lo <= 0 && 0 <= interval.hi;
+  return largest >= 1e6 || (!holds_zero && largest < 1e-4) ? Notation::scientific : Notation::fixed;
 }
 
-std::string format_up(double value, int decimals) { return format_rounded(value, decimals, true); }
+std::string format_down(double value, int decimals, Notation notation) {
+  return format_rounded(value, decimals, Rounding::down, notation);
+}
+
+std::string format_up(double value, int decimals, Notation notation) {
+  return format_rounded(value, decimals, Rounding::up, notation);
+}
+
+std::string format_nearest(double value, int decimals, Notation notation) {
+  return format_rounded(value, decimals, Rounding::nearest, notation);
+}
 
 std::string format_outward(Interval interval, int decimals) {
+  const EnclosureText text = format_enclosure(interval, decimals);
   // Appended piece by piece: "[" + std::string trips a false GCC 12 -Wrestrict
   // warning (GCC bug 105329).
-  std::string text = "[";
-  text += format_down(interval.lo, decimals);
-  text += ", ";
-  text += format_up(interval.hi, decimals);
-  text += "]";
+  std::string out = "[";
+  out += text.lo;
+  out += ", ";
+  out += text.hi;
+  out += "]";
+  return out;
+}
+
+EnclosureText format_enclosure(Interval enclosure, int decimals) {
+  const Notation notation = notation_for(enclosure);
+  EnclosureText text{std::nullopt, format_down(enclosure.lo, decimals, notation),
+                     format_up(enclosure.hi, decimals, notation)};
+  // Rounding is monotone: when both ends round to the same digits, so does
+  // every value between them, the exact one included.
+  std::string nearest = format_nearest(enclosure.lo, decimals, notation);
+  if (nearest == format_nearest(enclosure.hi, decimals, notation)) text.digits = std::move(nearest);
   return text;
 }
 

@@ -1,10 +1,11 @@
 // Certified mode: the "Certified" switch (click, keyboard, link, embed), the
-// readouts rounded outward from the JS API's certified bounds for the
-// parameters as decimal text, the band drawn from the certified sweep, the
-// note that explains the last digit, and everything else that shows the band
-// (caption, data table, live region, CSV) saying certified values. Errors
-// behave as in plain mode. Expected values come from the JS API and the seed
-// fixture, not from the page's own code.
+// readouts from the JS API's certified bounds for the parameters as decimal
+// text (an exact value's digits once with a certified mark where its
+// enclosure fixes them, else the enclosure rounded outward), the band drawn
+// from the certified sweep, the note that explains the mark, and everything
+// else that shows the band (caption, data table, live region, CSV) saying
+// certified values. Errors behave as in plain mode. Expected values come from
+// the JS API and the seed fixture, not from the page's own code.
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
@@ -14,9 +15,26 @@ import {
 } from './harness.mjs';
 
 const defaults = fixtures.defaults;
-const down = (x, decimals = 6) => core.formatDown(x, decimals);
-const up = (x, decimals = 6) => core.formatUp(x, decimals);
-const interval = ([lo, hi], unit) => `${[`[${down(lo)}, ${up(hi)}]`, unit].filter(Boolean).join(' ')}`;
+const withUnit = (text, unit) => [text, unit].filter(Boolean).join(' ');
+const outward = (pair, decimals = 6) => {
+  const { lo, hi } = core.formatEnclosure(pair, decimals);
+  return [lo, hi];
+};
+const interval = (pair, unit) => withUnit(`[${outward(pair).join(', ')}]`, unit);
+// [text, mark's enclosure or null] of one certified value, by the JS API's formatter.
+function certain(enclosure, unit) {
+  const { digits } = core.formatEnclosure(enclosure, 6);
+  return digits === null ? [interval(enclosure, unit), null] : [withUnit(digits, unit), interval(enclosure, unit)];
+}
+// The same for a range: the ends' digits where both are certain.
+function certainRange(hull, [min, max], unit) {
+  const [low, high] = [core.formatEnclosure(min, 6).digits, core.formatEnclosure(max, 6).digits];
+  if (low === null || high === null) return [interval(hull, unit), null];
+  return [withUnit(`[${low}, ${high}]`, unit), interval(hull, unit)];
+}
+// [text, data-value, mark's enclosure] of every element matching selector.
+const shownIn = (page, selector) => page.$$eval(selector, (elements) => elements.map((element) => [
+  element.textContent, element.dataset.value, element.querySelector('.certified-mark')?.dataset.enclosure ?? null]));
 const state = (page) => page.evaluate(() => window.accelLab.getState());
 const switchOf = (page) => page.getByRole('switch', { name: 'Certified' });
 const noteText = (page) => page.locator('[data-part="certified-note"]').textContent();
@@ -24,35 +42,42 @@ const noteShown = (page) => page.locator('[data-part="certified-note"]').isVisib
 // The address is written once the input pauses.
 const addressIs = (page, search) => page.waitForURL((url) => url.search === search, { timeout: 2000 });
 
-// [text, data-value] of each bound readout, from the JS API's certified bounds.
+// [text, data-value, mark's enclosure] of each bound readout, from the JS API's certified bounds.
 function certifiedReadouts(params) {
   const b = certifiedBounds(params);
+  const { torque, acceleration } = UNITS;
+  const { digits, hi } = core.formatEnclosure(b.ends.worstError, 6);
+  const worst = digits === null ? [`at most ${withUnit(hi, acceleration)}`, null] : certain(b.ends.worstError, acceleration);
   return {
-    torque: [interval(b.torque, UNITS.torque), b.torque.join(',')],
-    numerator: [interval(b.numerator, UNITS.torque), b.numerator.join(',')],
-    acceleration: [interval(b.acceleration, UNITS.acceleration), b.acceleration.join(',')],
-    'worst-error': [`at most ${up(b.worstError)} ${UNITS.acceleration}`, String(b.worstError)],
+    torque: [...certain(b.torque, torque), b.torque.join(',')],
+    numerator: [...certainRange(b.numerator, b.ends.numerator, torque), b.numerator.join(',')],
+    acceleration: [...certainRange(b.acceleration, b.ends.acceleration, acceleration), b.acceleration.join(',')],
+    'worst-error': [...worst, String(b.worstError)],
   };
 }
 
 async function assertCertifiedReadouts(page, params, name = '') {
-  const shown = await readouts(page);
-  for (const [readout, [text, value]] of Object.entries(certifiedReadouts(params))) {
-    assert.deepEqual([shown[readout].text, shown[readout].value], [text, value], `${name} ${readout}`);
+  const expected = certifiedReadouts(params);
+  for (const [readout, [text, enclosure, value]] of Object.entries(expected)) {
+    const [shown] = await shownIn(page, `[data-readout="${readout}"]`);
+    assert.deepEqual(shown, [text, value, enclosure], `${name} ${readout}`);
   }
-  // The four candidates and the box ends, each rounded outward.
+  // The four candidates and the box ends, each by its own enclosure.
   const b = certifiedBounds(params);
-  const cells = await page.$$eval('[data-candidate]', (tds) => tds.map((td) => [td.dataset.candidate, td.textContent,
-    td.dataset.value, td.dataset.attains]));
-  for (const [key, text, value, attains] of cells) {
+  const cells = await page.$$eval('[data-candidate]', (tds) => tds.map((td) => [td.dataset.candidate, td.dataset.attains]));
+  const cellTexts = await shownIn(page, '[data-candidate]');
+  for (const [i, [key, attains]] of cells.entries()) {
     const [numerator, inertia] = key.split('-');
     const c = b.candidates.find((x) => x.numerator === numerator && x.inertia === inertia);
-    assert.deepEqual([text, value, attains], [interval(c.acceleration), c.acceleration.join(','),
+    const [text, enclosure] = certain(c.acceleration);
+    assert.deepEqual([...cellTexts[i], attains], [text, c.acceleration.join(','), enclosure,
       [c.attainsMin && 'min', c.attainsMax && 'max'].filter(Boolean).join(' ')], `${name} candidate ${key}`);
   }
-  const ends = await page.$$eval('[data-box-end]', (spans) => spans.map((s) => [s.dataset.boxEnd, s.textContent, s.dataset.value]));
-  assert.deepEqual(ends, [['inertia-min', down(b.box.inertia[0]), String(b.box.inertia[0])],
-    ['inertia-max', up(b.box.inertia[1]), String(b.box.inertia[1])]], `${name} box ends`);
+  const endRow = (i) => {
+    const [text, enclosure] = certain(b.ends.inertia[i]);
+    return [text, String(b.box.inertia[i]), enclosure];
+  };
+  assert.deepEqual(await shownIn(page, '[data-box-end]'), [endRow(0), endRow(1)], `${name} box ends`);
 }
 
 let lab;
@@ -64,7 +89,7 @@ test('the switch: labelled, off by default, operated by click and by Space, kept
   const toggle = switchOf(page);
   assert.equal(await toggle.isChecked(), false);
   assert.equal(await toggle.getAttribute('aria-describedby'), 'lab-certified-hint');
-  assert.match(await page.textContent('#lab-certified-hint'), /rounded outward/);
+  assert.match(await page.textContent('#lab-certified-hint'), /Exact digits marked ✓.*rounded outward/);
   assert.equal(await noteShown(page), false);
 
   await toggle.click();
@@ -89,53 +114,87 @@ test('the switch: labelled, off by default, operated by click and by Space, kept
   await page.close();
 });
 
-test('the default case: [0.583333, 1.625000] plain, [0.583333, 1.625001] certified, each the JS API\'s', async () => {
+test('the default case certified: the lesson\'s digits, each marked, the enclosures on hover and focus', async () => {
   const page = await openLab(lab);
   const plain = await readouts(page);
   assert.equal(plain.acceleration.text, `[0.583333, 1.625000] ${UNITS.acceleration}`);
   assert.equal(plain.acceleration.value, exactBounds(defaults).acceleration);
+  assert.equal(await page.locator('.certified-mark').count(), 0);
 
   await switchOf(page).check();
-  const shown = await readouts(page);
-  assert.equal(shown.acceleration.text, `[0.583333, 1.625001] ${UNITS.acceleration}`);
   await assertCertifiedReadouts(page, defaults);
-  assert.equal(shown['worst-error'].text, `at most 0.625001 ${UNITS.acceleration}`);
+  // The exact values of the lesson: the torque 1.2, the range [7/12, 13/8],
+  // the worst error 0.625, J_min 0.8, each once, marked, its enclosure behind it.
+  const shown = Object.fromEntries(await Promise.all(['torque', 'numerator', 'acceleration', 'worst-error']
+    .map(async (name) => [name, (await shownIn(page, `[data-readout="${name}"]`))[0]])));
+  assert.deepEqual(shown.torque.filter((_, i) => i !== 1), [`1.200000 ${UNITS.torque}`, `[1.199999, 1.200001] ${UNITS.torque}`]);
+  assert.deepEqual(shown.numerator.filter((_, i) => i !== 1), [`[0.700000, 1.300000] ${UNITS.torque}`, `[0.699999, 1.300001] ${UNITS.torque}`]);
+  assert.deepEqual(shown.acceleration.filter((_, i) => i !== 1),
+    [`[0.583333, 1.625000] ${UNITS.acceleration}`, `[0.583333, 1.625001] ${UNITS.acceleration}`]);
+  assert.deepEqual(shown['worst-error'].filter((_, i) => i !== 1),
+    [`0.625000 ${UNITS.acceleration}`, `[0.624999, 0.625001] ${UNITS.acceleration}`]);
+  assert.deepEqual((await shownIn(page, '[data-box-end]')).map(([text, , enclosure]) => [text, enclosure]),
+    [['0.800000', '[0.799999, 0.800001]'], ['1.200000', '[1.199999, 1.200001]']]);
   // One model's acceleration is a value, not a bound: the selected model stays plain.
+  const now = await readouts(page);
   for (const name of ['selected-j', 'selected-b', 'selected-d', 'selected-acceleration', 'selected-error']) {
-    assert.deepEqual(shown[name], plain[name], name);
+    assert.deepEqual(now[name], plain[name], name);
   }
+  // The mark: a Tab stop named by its enclosure, which shows on focus and on hover.
+  const mark = page.locator('[data-readout="torque"] .certified-mark');
+  assert.equal(await mark.getAttribute('aria-label'), `certified; the exact value lies in [1.199999, 1.200001] ${UNITS.torque}`);
+  const tooltip = () => mark.evaluate((element) => getComputedStyle(element, '::after').content);
+  assert.equal(await tooltip(), 'none');
+  await mark.focus();
+  assert.equal(await tooltip(), `"[1.199999, 1.200001] ${UNITS.torque}"`);
+  await page.locator('[data-readout="numerator"] .certified-mark').hover();
+  assert.equal(await page.locator('[data-readout="numerator"] .certified-mark')
+    .evaluate((element) => getComputedStyle(element, '::after').content), `"[0.699999, 1.300001] ${UNITS.torque}"`);
+  await page.locator('[data-part="readouts"]').screenshot({ path: `${SCREENSHOTS}certified-mark-hover.png` });
 
-  // The note's numbers: the plain a_max is the double 1.6249999999999998, just
-  // below the exact 1.3/0.8 = 1.625; the certified end is at or above it.
   const note = await noteText(page);
-  assert.match(note, /^Certified: each interval is rounded outward so that it contains the exact value for the numbers as typed/);
-  const plainMax = core.bounds(defaults).acceleration[1];
-  assert.equal(plainMax, 1.6249999999999998);
-  assert.ok(note.includes(`${plainMax.toFixed(6)} is a round-to-nearest display of ${plainMax}, just below the exact 1.625`));
-  assert.ok(plainMax < 1.625 && certifiedBounds(defaults).acceleration[1] >= 1.625);
+  assert.match(note, /^Certified: a value marked ✓ is the exact value for the numbers as typed, to the digits shown; hover over or focus a ✓ for the interval that encloses it/);
   assert.ok(!note.includes('wider'), 'the default case gets the tightest doubles');
   assert.deepEqual(page.problems, []);
   await page.close();
 });
 
-test('every preset in certified mode: the JS API\'s bounds, enclosing the seed\'s values', async () => {
+test('a Jhat of 1e300: scientific readouts, the page no wider than its window', async () => {
+  const page = await openLab(lab, '?certified=1&jHat=1e300');
+  await assertCertifiedReadouts(page, { ...defaults, jHat: 1e300 });
+  const [torque] = await shownIn(page, '[data-readout="torque"]');
+  assert.deepEqual([torque[0], torque[2]], [`1.000000e+300 ${UNITS.torque}`, `[9.999999e+299, 1.000001e+300] ${UNITS.torque}`]);
+  assert.equal((await shownIn(page, '[data-box-end]'))[0][0], '1.000000e+300');
+  assert.equal(await page.evaluate(() => document.documentElement.scrollWidth), 1280);
+  await page.screenshot({ path: `${SCREENSHOTS}certified-jhat-1e300.png`, fullPage: true });
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('at the kink a_des = -0.3: a_max and its candidates read 0.000000, not their rounding noise', async () => {
+  const page = await openLab(lab, '?certified=1&aDes=-0.3');
+  await assertCertifiedReadouts(page, { ...defaults, aDes: -0.3 });
+  const [acceleration] = await shownIn(page, '[data-readout="acceleration"]');
+  assert.equal(acceleration[0], `[-0.750000, 0.000000] ${UNITS.acceleration}`);
+  const cells = Object.fromEntries((await page.$$eval('[data-candidate]', (tds) => tds.map((td) => [td.dataset.candidate, td.textContent]))));
+  assert.deepEqual([cells['max-min'], cells['max-max']], ['0.000000', '0.000000']);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('every preset in certified mode: the JS API\'s bounds, the seed\'s digits, each marked certified', async () => {
   const page = await openLab(lab, '?certified=1');
   for (const preset of fixtures.presets) {
     await page.getByRole('button', { name: preset.name, exact: true }).click();
     const params = { ...defaults, ...preset.set };
     await assertCertifiedReadouts(page, params, preset.name);
-    // Rounded outward, each end lies on its side of the seed's six decimals
-    // (the exact value rounded to nearest) and within one and a half units
-    // of the last digit of it.
-    const shown = (await readouts(page)).acceleration.text.match(/^\[(\S+), (\S+)\]/).slice(1).map(Number);
-    const [lo, hi] = preset.expect.acceleration.map(Number);
-    assert.ok(shown[0] <= lo && lo - shown[0] < 1.5e-6, `${preset.name}: ${shown[0]} vs the seed's ${lo}`);
-    assert.ok(shown[1] >= hi && shown[1] - hi < 1.5e-6, `${preset.name}: ${shown[1]} vs the seed's ${hi}`);
-    const worst = Number((await readouts(page))['worst-error'].text.split(' ')[2]);
-    assert.ok(worst >= Number(preset.expect.worstError), `${preset.name}: worst error ${worst}`);
+    // The exact values rounded to nearest are the seed's six decimals, shown once.
+    const [[acceleration, , range], [worst, , error]] = [await shownIn(page, '[data-readout="acceleration"]'),
+      await shownIn(page, '[data-readout="worst-error"]')].map(([row]) => row);
+    assert.equal(acceleration, `[${preset.expect.acceleration.join(', ')}] ${UNITS.acceleration}`, preset.name);
+    assert.equal(worst, `${preset.expect.worstError} ${UNITS.acceleration}`, preset.name);
+    assert.ok(range && error, `${preset.name}: marked certified`);
   }
-  await page.getByRole('button', { name: 'Negative acceleration', exact: true }).click();
-  assert.equal((await readouts(page)).acceleration.text, `[-1.625001, -0.583333] ${UNITS.acceleration}`);
   assert.deepEqual(page.problems, []);
   await page.close();
 });
@@ -156,7 +215,7 @@ test('the band is the certified sweep, and the caption, description and data tab
   assertBandPainted(assert, await bandPixels(page));
 
   const caption = await page.textContent('[data-part="plot-caption"]');
-  assert.ok(caption.includes(`the certified band is ${interval(b.acceleration, UNITS.acceleration)}`), caption);
+  assert.ok(caption.includes(`the certified band is [0.583333, 1.625000] ${UNITS.acceleration} ✓`), caption);
   const description = await page.textContent('[data-part="plot-description"]');
   const last = sweep.aDes.length - 1;
   assert.ok(description.includes(`the certified band goes from ${interval([sweep.lo[0], sweep.hi[0]], UNITS.acceleration)}`
@@ -164,7 +223,11 @@ test('the band is the certified sweep, and the caption, description and data tab
 
   const table = page.getByRole('table', { name: /the certified band \(each end rounded outward\)/ });
   const rows = await table.locator('tbody tr').evaluateAll((trs) => trs.map((tr) => [...tr.cells].map((td) => td.textContent)));
-  assert.deepEqual(rows.map((row) => row.slice(1, 3)), Array.from(sweep.aDes, (_, i) => [down(sweep.lo[i]), up(sweep.hi[i])]));
+  assert.deepEqual(rows.map((row) => row.slice(1, 3)), Array.from(sweep.aDes, (_, i) => outward([sweep.lo[i], sweep.hi[i]])));
+  // Each request's decimal; the kink at a_des = -0.3 once.
+  assert.equal(rows.length, 201);
+  assert.deepEqual(rows.filter((row) => row[0] === '-0.300000').length, 1);
+  assert.deepEqual(rows[85].slice(1, 3), ['-0.750001', '0.000001']);
   // Switched off, the same table is the plain band's.
   await switchOf(page).uncheck();
   const plainSweep = core.sweep(defaults, { from: -2, to: 2, points: 201, model });
@@ -193,14 +256,13 @@ test('the CSV says its band is certified and holds the certified ends as full do
   await page.close();
 });
 
-test('the live region says the certified range, rounded outward, once the input pauses', async () => {
+test('the live region says the certified range once the input pauses, in the exact digits where certain', async () => {
   const page = await openLab(lab);
   const live = page.locator('[data-part="announcer"]');
   await switchOf(page).check();
   await page.waitForFunction(() => document.querySelector('[data-part="announcer"]').textContent !== '');
-  const b = certifiedBounds(defaults);
-  assert.equal(await live.textContent(), `Certified acceleration range now ${down(b.acceleration[0], 3)} to `
-    + `${up(b.acceleration[1], 3)} radians per second squared, worst error at most ${up(b.worstError, 3)}.`);
+  assert.equal(await live.textContent(),
+    'Certified acceleration range now 0.583 to 1.625 radians per second squared, worst error 0.625.');
   assert.deepEqual(page.problems, []);
   await page.close();
 });
@@ -209,7 +271,7 @@ test('a ?certified=1 link opens certified; switching off takes it out of the URL
   const page = await openLab(lab, '?preset=negative-acceleration&certified=1');
   assert.equal(await switchOf(page).isChecked(), true);
   assert.equal(await noteShown(page), true);
-  assert.equal((await readouts(page)).acceleration.text, `[-1.625001, -0.583333] ${UNITS.acceleration}`);
+  assert.equal((await readouts(page)).acceleration.text, `[-1.625000, -0.583333] ${UNITS.acceleration}`);
   await switchOf(page).uncheck();
   await addressIs(page, '?preset=negative-acceleration');
   assert.equal((await readouts(page)).acceleration.text, `[-1.625000, -0.583333] ${UNITS.acceleration}`);

@@ -5,8 +5,9 @@
 // the certified switch and the toggles. After each step the page must show
 // what a second, independent core (not the lab's, nor its evaluate code) gives
 // for the page's state, or the error that core reports: in certified mode the
-// certified bounds and band for the parameters as decimal text, printed
-// outward by that core's formatter.
+// certified bounds and band for the parameters as decimal text, printed by
+// that core's formatter (an exact value's digits where certain, marked, else
+// the enclosure rounded outward).
 import { AccelInputError, loadCore } from './api.js';
 
 const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
@@ -65,21 +66,44 @@ function expected(core, state) {
   return { nan, errors, bounds, model, actual, sweep };
 }
 
-// How an end is printed: to nearest, or certified outward by the core.
-const roundingOf = (core, certified) => (certified
-  ? { down: (x) => core.formatDown(x, 6), up: (x) => core.formatUp(x, 6) } : { down: six, up: six });
-
-// The readouts' [text, data-value] the expected result gives.
-function expectedReadouts({ bounds, model, actual }, round, certified) {
-  const one = (x, unit) => [`${six(x)} ${unit}`, String(x)];
-  const range = ([lo, hi], unit) => [`[${round.down(lo)}, ${round.up(hi)}] ${unit}`, `${lo},${hi}`];
-  const worst = (x) => [`${certified ? 'at most ' : ''}${round.up(x)} ${UNITS.acceleration}`, String(x)];
-  const none = ['—', ''];
+// How a value prints: plain to the nearest; certified by the core's
+// formatEnclosure, [text, marked certified].
+function printerOf(core, certified) {
+  const bracket = (pair) => `[${pair.join(', ')}]`;
+  if (!certified) {
+    return { value: (x) => [six(x), false], range: (pair) => [bracket(pair.map(six)), false], bound: (x) => [six(x), false],
+      band: (lo, hi) => [six(lo), six(hi)] };
+  }
+  const text = (pair) => core.formatEnclosure(pair, 6);
+  const value = (pair) => {
+    const { digits, lo, hi } = text(pair);
+    return digits === null ? [bracket([lo, hi]), false] : [digits, true];
+  };
   return {
-    torque: bounds ? (certified ? range : one)(bounds.torque, UNITS.torque) : none,
-    numerator: bounds ? range(bounds.numerator, UNITS.torque) : none,
-    acceleration: bounds ? range(bounds.acceleration, UNITS.acceleration) : none,
-    'worst-error': bounds ? worst(bounds.worstError) : none,
+    value,
+    range(hull, [min, max]) {
+      const [low, high] = [text(min).digits, text(max).digits];
+      if (low === null || high === null) return [bracket([text(hull).lo, text(hull).hi]), false];
+      return [bracket([low, high]), true];
+    },
+    bound: (x, enclosure) => (text(enclosure).digits === null ? [`at most ${text([x, x]).hi}`, false] : value(enclosure)),
+    band: (lo, hi) => [text([lo, hi]).lo, text([lo, hi]).hi],
+  };
+}
+
+// The readouts' [text, data-value, marked] the expected result gives.
+function expectedReadouts({ bounds, model, actual }, print) {
+  const one = (x, u) => [`${six(x)} ${u}`, String(x), false];
+  const none = ['—', '', false];
+  const bound = (readout) => (bounds ? readout() : none);
+  const ends = bounds?.ends ?? {};
+  const shown = (value, [text, marked], u) => [`${text} ${u}`, String(value), marked];
+  return {
+    torque: bound(() => shown(bounds.torque, print.value(bounds.torque), UNITS.torque)),
+    numerator: bound(() => shown(bounds.numerator, print.range(bounds.numerator, ends.numerator), UNITS.torque)),
+    acceleration: bound(() => shown(bounds.acceleration, print.range(bounds.acceleration, ends.acceleration),
+      UNITS.acceleration)),
+    'worst-error': bound(() => shown(bounds.worstError, print.bound(bounds.worstError, ends.worstError), UNITS.acceleration)),
     'selected-j': model ? one(model.j, UNITS.inertia) : none,
     'selected-b': model ? one(model.b, UNITS.damping) : none,
     'selected-d': model ? one(model.d, UNITS.torque) : none,
@@ -93,12 +117,14 @@ const sameNumbers = (a, b) => a.length === b.length && a.every((x, i) => Object.
 // Every difference between the page and want, as text; empty when they agree.
 function differences(root, lab, state, want, core) {
   const found = [];
-  const round = roundingOf(core, state.certified);
+  const print = printerOf(core, state.certified);
+  const marked = (element) => element.querySelector('.certified-mark') !== null;
   const shown = Object.fromEntries([...root.querySelectorAll('[data-readout]')].map((e) => [e.dataset.readout, e]));
-  for (const [name, [text, value]] of Object.entries(expectedReadouts(want, round, state.certified))) {
+  for (const [name, [text, value, mark]] of Object.entries(expectedReadouts(want, print))) {
     const element = shown[name];
-    if (element.textContent !== text || element.dataset.value !== value) {
-      found.push(`${name}: shows "${element.textContent}" (${element.dataset.value}), the core gives "${text}" (${value})`);
+    if (element.textContent !== text || element.dataset.value !== value || marked(element) !== mark) {
+      found.push(`${name}: shows "${element.textContent}" (${element.dataset.value}${marked(element) ? ', marked' : ''}), `
+        + `the core gives "${text}" (${value}${mark ? ', marked' : ''})`);
     }
   }
   for (const cell of root.querySelectorAll('[data-candidate]')) {
@@ -106,10 +132,9 @@ function differences(root, lab, state, want, core) {
     const candidate = want.bounds?.candidates.find((c) => c.numerator === numerator && c.inertia === inertia);
     const attains = candidate ? [candidate.attainsMin && 'min', candidate.attainsMax && 'max'].filter(Boolean).join(' ') : undefined;
     // Certified, a candidate is [lo, hi], whose String() is "lo,hi".
-    const a = candidate?.acceleration;
-    const text = !candidate ? '—' : state.certified ? `[${round.down(a[0])}, ${round.up(a[1])}]` : six(a);
+    const [text, mark] = candidate ? print.value(candidate.acceleration) : ['—', false];
     if (cell.dataset.value !== (candidate ? String(candidate.acceleration) : '') || cell.dataset.attains !== attains
-      || cell.textContent !== text) {
+      || cell.textContent !== text || marked(cell) !== mark) {
       found.push(`candidate ${cell.dataset.candidate}: "${cell.textContent}" ${cell.dataset.value} ${cell.dataset.attains}`);
     }
   }
@@ -137,7 +162,9 @@ function differences(root, lab, state, want, core) {
   const rows = table.querySelector('tbody').rows;
   if (table.classList.contains('visually-hidden')) { /* checked once the input settles */ } else if (rows.length !== (sweep?.aDes.length ?? 0)) {
     found.push(`the data table has ${rows.length} rows`);
-  } else if (sweep && rows[rows.length - 1].cells[2].textContent !== round.up(sweep.hi.at(-1))) found.push('the data table\'s last row');
+  } else if (sweep && rows[rows.length - 1].cells[2].textContent !== print.band(sweep.lo.at(-1), sweep.hi.at(-1))[1]) {
+    found.push('the data table\'s last row');
+  }
   // Each input shows the state.
   for (const key of NUMBER_KEYS) {
     const box = root.querySelector(`#lab-${key}-box`);

@@ -84,7 +84,7 @@ test('the certified switch and the view stay in the link', async () => {
   assert.equal((await page.evaluate(() => window.accelLab.getState())).certified, true);
   // The lab computes what the link asks for, without the switch the view leaves out.
   assert.equal((await readouts(page)).acceleration.value, certifiedBounds(defaults).acceleration.join(','));
-  assert.match(await page.textContent('[data-part="certified-note"]'), /^Certified: each interval is rounded outward/);
+  assert.match(await page.textContent('[data-part="certified-note"]'), /^Certified: a value marked ✓ is the exact value/);
   assert.equal(await page.getByRole('switch', { name: 'Certified' }).count(), 0);
   assert.deepEqual(await page.$$eval('.control', (controls) => controls.map((c) => c.dataset.key)), ['rJ', 'aDes']);
   assert.deepEqual(await page.$$eval('[data-preset]', (buttons) => buttons.map((b) => b.dataset.preset)),

@@ -118,5 +118,87 @@ TEST(FormatOutward, RandomDoublesAtManyPrecisions) {
   for (const double x : {kTiny, -kTiny, 0.5, -2.5, 1e22, -1e-300}) expect_outward(x, 7);
 }
 
+// down <= x < down + 10^(E-k) and up - 10^(E-k) < x <= up in scientific
+// notation, E each text's own exponent, all exact.
+void expect_scientific_outward(double x, int k) {
+  const auto unit = [k](const std::string& text) {
+    const long e = std::stol(text.substr(text.find('e') + 1)) - k;
+    mpz_class power;
+    mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(std::labs(e)));
+    return e >= 0 ? mpq_class(power) : mpq_class(1, power);
+  };
+  const mpq_class exact(x);
+  const std::string down = format_down(x, k, Notation::scientific);
+  const std::string up = format_up(x, k, Notation::scientific);
+  EXPECT_TRUE(ref::exact_decimal(down) <= exact && exact < ref::exact_decimal(down) + unit(down))
+      << x << " down " << down;
+  EXPECT_TRUE(ref::exact_decimal(up) - unit(up) < exact && exact <= ref::exact_decimal(up))
+      << x << " up " << up;
+}
+
+TEST(FormatScientific, RoundsDownUpAndToNearest) {
+  EXPECT_EQ(format_down(1e300, 6, Notation::scientific), "1.000000e+300");
+  EXPECT_EQ(format_up(1e300, 6, Notation::scientific), "1.000001e+300");
+  EXPECT_EQ(format_down(-1e300, 6, Notation::scientific), "-1.000001e+300");
+  EXPECT_EQ(format_nearest(-1e300, 6, Notation::scientific), "-1.000000e+300");
+  EXPECT_EQ(format_up(999999.9999999, 6, Notation::scientific), "1.000000e+06");
+  EXPECT_EQ(format_nearest(3.2e-5, 6, Notation::scientific), "3.200000e-05");
+  EXPECT_EQ(format_down(kTiny, 2, Notation::scientific), "4.94e-324");
+  EXPECT_EQ(format_nearest(0.0, 6, Notation::scientific), "0.000000e+00");
+  EXPECT_EQ(format_nearest(0.5, 0), "1");  // half away from zero
+  EXPECT_EQ(format_nearest(-0.5, 0), "-1");
+  EXPECT_EQ(format_nearest(1.6249999999999998, 6), "1.625000");
+  EXPECT_EQ(format_nearest(-1e-10, 3), "0.000");
+}
+
+TEST(FormatScientific, RandomDoublesAtManyPrecisions) {
+  std::mt19937_64 rng(13);
+  for (int i = 0; i < 20'000; ++i) {
+    double x = 0;
+    do {
+      x = std::bit_cast<double>(rng());
+    } while (!std::isfinite(x) || x == 0);
+    expect_scientific_outward(x, static_cast<int>(rng() % 18));
+  }
+}
+
+TEST(NotationFor, ScientificBeyondAMillionAndBelowATenThousandthAwayFromZero) {
+  EXPECT_EQ(notation_for({1e6, 1e6}), Notation::scientific);
+  EXPECT_EQ(notation_for({-2e300, -1e300}), Notation::scientific);
+  EXPECT_EQ(notation_for({999999.99, 999999.99}), Notation::fixed);
+  EXPECT_EQ(notation_for({9.9e-5, 9.9e-5}), Notation::scientific);
+  EXPECT_EQ(notation_for({1e-4, 2e-4}), Notation::fixed);
+  // Around zero, as at a kink, tiny ends are rounding noise: fixed.
+  EXPECT_EQ(notation_for({-8.673617379884037e-17, 3.469446951953615e-17}), Notation::fixed);
+  EXPECT_EQ(notation_for({0, 0}), Notation::fixed);
+}
+
+TEST(FormatEnclosure, TheDigitsOnceWhereBothEndsRoundToThem) {
+  // The default case's certified torque, the exact 1.2.
+  const EnclosureText torque = format_enclosure({1.2, 1.2000000000000002}, 6);
+  EXPECT_EQ(torque.digits, "1.200000");
+  EXPECT_EQ(torque.lo, "1.199999");
+  EXPECT_EQ(torque.hi, "1.200001");
+  EXPECT_EQ(format_enclosure({1.6249999999999998, 1.6250000000000002}, 6).digits, "1.625000");
+  EXPECT_EQ(format_enclosure({0.5833333333333333, 0.5833333333333334}, 6).digits, "0.583333");
+  // A zero crossing's candidate, exactly 0 for the decimals typed.
+  const EnclosureText zero = format_enclosure({-8.673617379884037e-17, 3.469446951953615e-17}, 6);
+  EXPECT_EQ(zero.digits, "0.000000");
+  EXPECT_EQ(zero.lo, "-0.000001");
+  EXPECT_EQ(zero.hi, "0.000001");
+  // A torque from Jhat = 1e300: bounded width.
+  const EnclosureText huge = format_enclosure({9.999999999999999e299, 1.0000000000000002e300}, 6);
+  EXPECT_EQ(huge.digits, "1.000000e+300");
+  EXPECT_EQ(huge.lo, "9.999999e+299");
+  EXPECT_EQ(huge.hi, "1.000001e+300");
+  // Ends that round apart: no digits, only the enclosure.
+  const EnclosureText wide = format_enclosure({0.1, 0.3}, 6);
+  EXPECT_FALSE(wide.digits.has_value());
+  EXPECT_EQ(wide.lo, "0.100000");
+  EXPECT_EQ(wide.hi, "0.300000");
+  EXPECT_FALSE(format_enclosure({kMax, kInf}, 6).digits.has_value());
+  EXPECT_EQ(format_outward({kMax, kInf}, 6), "[1.797693e+308, inf]");
+}
+
 }  // namespace
 }  // namespace accel

@@ -61,6 +61,7 @@ struct ExactBounds {
   std::array<mpq_class, 4> candidates;  // (N_min,J_min) (N_min,J_max) (N_max,J_min) (N_max,J_max)
   mpq_class a_min, a_max;
   std::optional<mpq_class> worst_error;
+  mpq_class j_min, j_max, b_min, b_max, d_min, d_max;  // the box
 };
 
 // For parameters the core accepted: the lesson's formulas, nothing clever.
@@ -84,6 +85,12 @@ inline ExactBounds exact_bounds(const ExactParameters& p) {
   b.a_min = *std::min_element(b.candidates.begin(), b.candidates.end());
   b.a_max = *std::max_element(b.candidates.begin(), b.candidates.end());
   if (p.a_des) b.worst_error = std::max(abs(b.a_min - *p.a_des), abs(b.a_max - *p.a_des));
+  b.j_min = j_lo;
+  b.j_max = j_hi;
+  b.b_min = b_lo;
+  b.b_max = b_hi;
+  b.d_min = d_lo;
+  b.d_max = d_hi;
   return b;
 }
 
@@ -126,6 +133,20 @@ inline std::string violation(const CertifiedBounds& b, const ExactBounds& e, boo
   check("torque", b.torque, e.torque, e.torque);
   check("numerator", b.numerator, e.n_min, e.n_max);
   check("acceleration", b.acceleration, e.a_min, e.a_max);
+  // Each end on its own, enclosed on both sides.
+  const auto check_ends = [&](const char* what, const EnclosedEnds& ends, const mpq_class& min,
+                              const mpq_class& max) {
+    check(what, ends.min, min, min);
+    check(what, ends.max, max, max);
+  };
+  check_ends("numerator ends", b.numerator_ends, e.n_min, e.n_max);
+  check_ends("acceleration ends", b.acceleration_ends, e.a_min, e.a_max);
+  check("box inertia", b.box.inertia, e.j_min, e.j_max);
+  check("box damping", b.box.damping, e.b_min, e.b_max);
+  check("box disturbance", b.box.disturbance, e.d_min, e.d_max);
+  check_ends("inertia ends", b.box.inertia_ends, e.j_min, e.j_max);
+  check_ends("damping ends", b.box.damping_ends, e.b_min, e.b_max);
+  check_ends("disturbance ends", b.box.disturbance_ends, e.d_min, e.d_max);
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& c = b.candidates[k];
     check("candidate", c.acceleration, e.candidates[k], e.candidates[k]);
@@ -139,6 +160,9 @@ inline std::string violation(const CertifiedBounds& b, const ExactBounds& e, boo
     const Interval w{0, *b.worst_error};
     expect(at_or_above(w.hi, *e.worst_error), "worst error", w, *e.worst_error, *e.worst_error);
     if (tight) expect(is_ceil(w.hi, *e.worst_error), "worst error", w, 0, *e.worst_error);
+    const Interval at_least = b.worst_error_enclosure.value_or(Interval{kInf, -kInf});
+    expect(at_least.hi == *b.worst_error && at_or_below(at_least.lo, *e.worst_error),
+           "worst error enclosure", at_least, *e.worst_error, *e.worst_error);
   }
   return out.str();
 }

@@ -40,6 +40,16 @@ function checkAgainstExact(params, result) {
     ...result.candidates.map((c, i) => [`candidate ${i}`, c.acceleration, [exact.candidates[i], exact.candidates[i]]]),
   ];
   if (exact.worstError) ranges.push(['worstError', [-Infinity, result.worstError], [undefined, exact.worstError]]);
+  // Each end enclosed on its own, on both sides.
+  const { ends } = result;
+  const each = [
+    ['N_min', ends.numerator[0], exact.numerator[0]], ['N_max', ends.numerator[1], exact.numerator[1]],
+    ['a_min', ends.acceleration[0], exact.acceleration[0]], ['a_max', ends.acceleration[1], exact.acceleration[1]],
+    ...(exact.worstError ? [['worst error', ends.worstError, exact.worstError]] : []),
+  ];
+  for (const [name, enclosure, value] of each) {
+    if (!encloses(enclosure, value)) return `${name}'s enclosure [${enclosure}] misses the exact value`;
+  }
   for (const [name, [lo, hi], [exactLo, exactHi]] of ranges) {
     if (exactLo && !encloses([lo, Infinity], exactLo)) return `${name} lower end ${lo} is above the exact value`;
     if (!encloses([-Infinity, hi], exactHi)) return `${name} upper end ${hi} is below the exact value`;
@@ -62,6 +72,29 @@ test("the lesson's case: the tightest doubles around the exact ends, rounded out
   assert.equal(core.formatUp(b.worstError, 6), '0.625001');
   assert.deepEqual(b.candidates.map((c) => [c.attainsMin, c.attainsMax]),
     [[false, false], [true, false], [false, true], [false, false]]);
+});
+
+test('formatEnclosure: an exact value\'s digits once where its ends agree, else the enclosure outward', () => {
+  const b = certified(lesson);
+  // The exact 1.2 as 1.200000, not [1.199999, 1.200001]; a_min = 7/12 and a_max = 13/8 likewise.
+  assert.deepEqual(core.formatEnclosure(b.torque, 6), { digits: '1.200000', lo: '1.199999', hi: '1.200001' });
+  assert.deepEqual(b.ends.acceleration, [[0.5833333333333333, 0.5833333333333334], [1.625, 1.6250000000000002]]);
+  assert.deepEqual(b.ends.acceleration.map((end) => core.formatEnclosure(end, 6).digits), ['0.583333', '1.625000']);
+  assert.equal(core.formatEnclosure(b.ends.worstError, 6).digits, '0.625000');
+  assert.deepEqual(b.ends.inertia.map((end) => core.formatEnclosure(end, 6).digits), ['0.800000', '1.200000']);
+  assert.deepEqual(core.formatEnclosure([0.1, 0.3], 6), { digits: null, lo: '0.100000', hi: '0.300000' });
+  assert.equal(core.formatEnclosure(b.ends.acceleration[1], 3).digits, '1.625');
+  // Bounded width: scientific from 1e6, and below 1e-4 away from zero; around zero fixed.
+  const huge = certified({ ...lesson, jHat: '1e300' });
+  assert.deepEqual(core.formatEnclosure(huge.torque, 6), { digits: '1.000000e+300', lo: '9.999999e+299', hi: '1.000001e+300' });
+  assert.deepEqual(core.formatEnclosure([3.2e-5, 3.2e-5], 6), { digits: '3.200000e-05', lo: '3.199999e-05', hi: '3.200000e-05' });
+  assert.deepEqual(core.formatEnclosure([-8.673617379884037e-17, 3.469446951953615e-17], 6),
+    { digits: '0.000000', lo: '-0.000001', hi: '0.000001' });
+  for (const [args, message] of [[[[2, 1], 6], 'enclosure must be [lo, hi] with lo <= hi, got [2, 1]'],
+    [[1, 6], 'enclosure must be [lo, hi], two numbers'], [[[1, '2'], 6], 'enclosure must be [lo, hi], two numbers'],
+    [[[1, 2], 31], 'decimals must be an integer from 0 to 30, got 31']]) {
+    assert.throws(() => core.formatEnclosure(...args), { name: 'AccelInputError', message });
+  }
 });
 
 test('decimal strings are the real numbers they spell', () => {

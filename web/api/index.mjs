@@ -59,6 +59,10 @@ export async function loadCore(options = {}) {
     // A certified end printed with `decimals` digits, rounded down or up.
     formatDown: (value, decimals) => unwrap(module.formatDown(value, decimals)).text,
     formatUp: (value, decimals) => unwrap(module.formatUp(value, decimals)).text,
+    // A certified value [lo, hi] as a readout: { digits, lo, hi }, digits the
+    // exact value's when both ends round to them (else null), lo and hi the
+    // ends rounded outward; scientific notation beyond 1e6 and below 1e-4.
+    formatEnclosure: (enclosure, decimals) => unwrap(module.formatEnclosure(enclosure, decimals)),
     // For leak checks: the heap, the bytes malloc holds, and the JS values the binding holds.
     memoryUsage: () => ({
       heapBytes: module.HEAPU8.length,

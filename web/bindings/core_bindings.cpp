@@ -209,6 +209,25 @@ val box_of(Interval inertia, Interval damping, Interval disturbance) {
   return box;
 }
 
+val ends_pair(const EnclosedEnds& ends) {
+  val both = val::array();
+  both.set(0, pair(ends.min));
+  both.set(1, pair(ends.max));
+  return both;
+}
+
+// Each end of each certified range enclosed on its own: [[lo, hi], [lo, hi]].
+val ends_of(const CertifiedBounds& bounds) {
+  val ends = val::object();
+  ends.set("numerator", ends_pair(bounds.numerator_ends));
+  ends.set("acceleration", ends_pair(bounds.acceleration_ends));
+  ends.set("inertia", ends_pair(bounds.box.inertia_ends));
+  ends.set("damping", ends_pair(bounds.box.damping_ends));
+  ends.set("disturbance", ends_pair(bounds.box.disturbance_ends));
+  if (bounds.worst_error_enclosure) ends.set("worstError", pair(*bounds.worst_error_enclosure));
+  return ends;
+}
+
 val certified_bounds_of(const val& parameters) {
   const auto given = interval_parameters_from(parameters, Request::given);
   if (!given.ok()) return val(given.error());
@@ -230,6 +249,7 @@ val certified_bounds_of(const val& parameters) {
   out.set("candidates", candidates);
   out.set("tightest", bounds.tightest);
   out.set("box", box_of(bounds.box.inertia, bounds.box.damping, bounds.box.disturbance));
+  out.set("ends", ends_of(bounds));
   return out;
 }
 
@@ -403,20 +423,46 @@ val trajectory(const val& parameters, const val& samples) {
   return out;
 }
 
-// A certified end as the page prints it: rounded outward, so that the printed
-// interval still contains the truth. The checks keep the int conversion
-// defined and the text short; the text comes wrapped, a bare string being a
-// failure here.
-template <std::string (*Format)(double, int)>
-val formatted(const val& value, const val& decimals) {
-  if (!value.isNumber()) return val("value must be a number, got " + type_name(value));
+// The checks keep the int conversion defined and the text short.
+Result<int> decimals_from(const val& decimals) {
   const double k = decimals.isNumber() ? decimals.as<double>() : -1;
   if (!(std::trunc(k) == k && k >= 0 && k <= 30)) {
-    return val("decimals must be an integer from 0 to 30, got " +
-               (decimals.isNumber() ? shortest_text(k) : type_name(decimals)));
+    return InputError{"decimals must be an integer from 0 to 30, got " +
+                      (decimals.isNumber() ? shortest_text(k) : type_name(decimals))};
   }
+  return static_cast<int>(k);
+}
+
+// A certified end as the page prints it: rounded outward, so that the printed
+// interval still contains the truth. The text comes wrapped, a bare string
+// being a failure here.
+template <std::string (*Format)(double, int, Notation)>
+val formatted(const val& value, const val& decimals) {
+  if (!value.isNumber()) return val("value must be a number, got " + type_name(value));
+  const auto k = decimals_from(decimals);
+  if (!k.ok()) return val(k.error());
   val out = val::object();
-  out.set("text", Format(value.as<double>(), static_cast<int>(k)));
+  out.set("text", Format(value.as<double>(), k.value(), Notation::fixed));
+  return out;
+}
+
+// A certified value as a readout: { digits (or null), lo, hi } of format_enclosure.
+val format_enclosure_of(const val& enclosure, const val& decimals) {
+  const bool pair_of_numbers = enclosure.isArray() && enclosure["length"].as<int>() == 2 &&
+                               enclosure[0].isNumber() && enclosure[1].isNumber();
+  if (!pair_of_numbers) return val("enclosure must be [lo, hi], two numbers");
+  const Interval interval{enclosure[0].as<double>(), enclosure[1].as<double>()};
+  if (!(interval.lo <= interval.hi)) {
+    return val("enclosure must be [lo, hi] with lo <= hi, got [" + shortest_text(interval.lo) +
+               ", " + shortest_text(interval.hi) + "]");
+  }
+  const auto k = decimals_from(decimals);
+  if (!k.ok()) return val(k.error());
+  const EnclosureText text = format_enclosure(interval, k.value());
+  val out = val::object();
+  out.set("digits", text.digits ? val(*text.digits) : val::null());
+  out.set("lo", text.lo);
+  out.set("hi", text.hi);
   return out;
 }
 
@@ -435,5 +481,6 @@ EMSCRIPTEN_BINDINGS(accel_core) {
   emscripten::function("trajectory", &accel::wasm::trajectory);
   emscripten::function("formatDown", &accel::wasm::formatted<accel::format_down>);
   emscripten::function("formatUp", &accel::wasm::formatted<accel::format_up>);
+  emscripten::function("formatEnclosure", &accel::wasm::format_enclosure_of);
   emscripten::function("mallocInUse", &accel::wasm::malloc_in_use);
 }

@@ -99,21 +99,38 @@ struct CertifiedCandidate {
   bool attains_max;
 };
 
-// The model box's hull over the inputs, each end rounded outward.
+// The two ends of a range, each enclosed on both sides (the least value in
+// min, the greatest in max), so that a reader can be shown the digits of an
+// end where its enclosure fixes them (format_enclosure in decimal_text.hpp).
+struct EnclosedEnds {
+  Interval min;
+  Interval max;
+};
+
+// The model box's hull over the inputs, each end rounded outward, and each
+// end on its own (J_min in inertia_ends.min, J_max in inertia_ends.max, ...).
 struct CertifiedBox {
   Interval inertia;
   Interval damping;
   Interval disturbance;
+  EnclosedEnds inertia_ends;
+  EnclosedEnds damping_ends;
+  EnclosedEnds disturbance_ends;
 };
 
 struct CertifiedBounds {
   CertifiedBox box;
   Interval torque;
   Interval numerator;
+  EnclosedEnds numerator_ends;                   // N_min and N_max; numerator is their hull
   std::array<CertifiedCandidate, 4> candidates;  // same order as AccelerationBounds
   Interval acceleration;
+  EnclosedEnds acceleration_ends;     // a_min and a_max; acceleration is their hull
   std::optional<double> worst_error;  // an upper bound, when a_des is given
-  bool tightest;                      // every endpoint is the tightest double
+  // [a lower bound, worst_error]: the worst error is at least the largest
+  // attainable a_max less a_des, and a_des less the least attainable a_min.
+  std::optional<Interval> worst_error_enclosure;
+  bool tightest;  // every endpoint of the hulls is the tightest double
 };
 
 Result<CertifiedBounds> certified_bounds(const IntervalParameterSet& parameters);

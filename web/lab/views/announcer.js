@@ -2,10 +2,11 @@
 // changed in the result ("Acceleration range now 0.583 to 1.625 radians per
 // second squared, worst error 0.625."), so a screen reader hears what a
 // slider did without a word on every keypress. Three decimals: enough to hear
-// the band move, short enough to listen to; in certified mode rounded
-// outward, as on screen ("Certified acceleration range now 0.583 to 1.626
-// ..., worst error at most 0.626"). Errors are not repeated here: the
-// message beside the control is an alert of its own.
+// the band move, short enough to listen to; in certified mode as on screen,
+// the exact digits where they are certain and otherwise rounded outward
+// ("Certified acceleration range now 0.583 to 1.625 ..., worst error
+// 0.625"). Errors are not repeated here: the message beside the control is
+// an alert of its own.
 import { fixedText, spoken } from './format.js';
 import { UNIT_SPOKEN } from '../state/quantities.js';
 
@@ -18,8 +19,9 @@ function parts({ certified, round, bounds, actual, sweep }) {
   const unit = UNIT_SPOKEN.acceleration;
   const range = certified ? 'certified acceleration range' : 'acceleration range';
   if (!bounds) return { band: [range, 'none, while an input breaks a rule'] };
-  const [lo, hi] = bounds.acceleration.map((x, i) => spoken(i ? round.up(x, 3) : round.down(x, 3)));
-  const worst = `${certified ? 'at most ' : ''}${spoken(round.up(bounds.worstError, 3))}`;
+  const band = round.range(bounds.acceleration, bounds.ends?.acceleration, 3);
+  const [lo, hi] = [spoken(band.lo), spoken(band.hi)];
+  const worst = round.bound(bounds.worstError, bounds.ends?.worstError, 3).text;
   return {
     band: [range, `${lo} to ${hi} ${unit}, worst error ${worst}`],
     selected: ['selected model', actual ? `${say(actual.acceleration)} ${unit}` : 'none'],

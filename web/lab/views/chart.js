@@ -10,7 +10,7 @@ import {
   Chart, Filler, Legend, LineController, LineElement, LinearScale, PointElement, SubTitle, Title, Tooltip,
 } from 'chart.js';
 import { caseSentence } from './case-text.js';
-import { intervalText, quantityText, sixDecimals } from './format.js';
+import { bandText, quantityText, rangeText, sixDecimals } from './format.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title, SubTitle);
@@ -45,14 +45,20 @@ const requestLine = {
 
 const toPoints = (xs, ys) => Array.from(xs, (x, i) => ({ x, y: ys[i] }));
 
-// A tooltip prints a band end as the readouts do, by the rounding of the
-// result the chart shows (format.js): certified, a lower end rounds down and
-// an upper end up. The lines are values, to the nearest.
+// A tooltip prints a band end as the data table does, by the rounding of the
+// result the chart shows (format.js): certified, the point's two ends rounded
+// outward. The lines are values, to the nearest.
 const roundings = new WeakMap();
-const BAND_END = { a_min: () => 'down', a_max: () => 'up', 'band end': (index) => (index === 0 ? 'down' : 'up') };
+const BAND_END = {
+  a_min: (sets, index) => [sets[BAND_MIN].data[index].y, sets[BAND_MAX].data[index].y, 0],
+  a_max: (sets, index) => [sets[BAND_MIN].data[index].y, sets[BAND_MAX].data[index].y, 1],
+  'band end': (sets, index) => [sets[MARKER].data[0].y, sets[MARKER].data[1].y, index],
+};
 function pointText({ chart, dataset, dataIndex, parsed }) {
-  const end = BAND_END[dataset.label]?.(dataIndex);
-  return end ? roundings.get(chart)[end](parsed.y, 6) : sixDecimals(parsed.y);
+  const end = BAND_END[dataset.label]?.(chart.data.datasets, dataIndex);
+  if (!end) return sixDecimals(parsed.y);
+  const [lo, hi, which] = end;
+  return roundings.get(chart).band(lo, hi, 6)[which];
 }
 
 // Limits rounded out to a tick step, so small changes to the inputs do not
@@ -176,8 +182,9 @@ const bandName = (certified) => (certified ? 'the certified band' : 'the band');
 export function captionLines({ certified, round, bounds, actual, sweep }, state) {
   if (!sweep) return ['No band while an input breaks a rule.'];
   const unit = UNIT_TEXT.acceleration;
+  const band = rangeText(bounds.acceleration, bounds.ends?.acceleration, unit, round);
   let atRequest = `At a_des = ${quantityText(state.aDes, unit)} ${bandName(certified)} is `
-    + `${intervalText(bounds.acceleration, unit, round)}`;
+    + `${band.text}${band.enclosure ? ' ✓' : ''}`;
   if (actual) atRequest += ` and the selected model gives ${quantityText(actual.acceleration, unit)}`;
   return [`${caseSentence(state)}.`, `${atRequest}.`];
 }
@@ -187,7 +194,7 @@ export function captionLines({ certified, round, bounds, actual, sweep }, state)
 export function shapeSentence({ certified, round, sweep }) {
   if (!sweep) return '';
   const unit = UNIT_TEXT.acceleration;
-  const at = (i) => `${intervalText([sweep.lo[i], sweep.hi[i]], unit, round)} at a_des = ${quantityText(sweep.aDes[i], unit)}`;
+  const at = (i) => `${bandText(sweep.lo[i], sweep.hi[i], unit, round)} at a_des = ${quantityText(sweep.aDes[i], unit)}`;
   const lines = sweep.selected ? 'The nominal line (dashed) and the selected model (diamonds) lie' : 'The nominal line (dashed) lies';
   return `Across the plot ${bandName(certified)} goes from ${at(0)} to ${at(sweep.aDes.length - 1)}. ${lines} inside it.`;
 }

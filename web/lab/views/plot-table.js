@@ -5,8 +5,8 @@
 // input pauses: a few hundred cells laid out again at every slider step
 // would cost more than the plot, for rows no one reads mid-drag. On screen it
 // follows every step. Either way only cells whose text changed are written.
-// A certified band's ends are printed outward, as in the readouts, and the
-// caption says so.
+// A certified band's ends are printed outward: the table is where a reader
+// finds each point's enclosure, and the caption says so.
 import { sixDecimals } from './format.js';
 
 const COLUMNS = 4;
@@ -17,7 +17,7 @@ const bandWordsFor = (certified) => (certified ? 'the certified band (each end r
 function rowsFor({ sweep, round }) {
   if (!sweep) return [];
   const selected = (i) => (sweep.selected ? sixDecimals(sweep.selected[i]) : '—');
-  return Array.from(sweep.aDes, (x, i) => [sixDecimals(x), round.down(sweep.lo[i], 6), round.up(sweep.hi[i], 6), selected(i)]);
+  return Array.from(sweep.aDes, (x, i) => [sixDecimals(x), ...round.band(sweep.lo[i], sweep.hi[i], 6), selected(i)]);
 }
 
 function newRow() {

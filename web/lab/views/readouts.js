@@ -1,18 +1,18 @@
 // The numbers at the current request, as the lesson prints them. Each
 // [data-readout] element shows the six-decimal text and carries the full
 // double in data-value ("lo,hi" for a range) for tests and embedding pages.
-// In certified mode every bound is an interval printed outward (the torque
-// and the candidates too) and the worst error an upper bound; a note says
-// what that means.
+// In certified mode every bound comes from the core's certified result (the
+// torque and the candidates too): where a value's enclosure fixes its six
+// digits they show once, with a certified mark that gives the enclosure on
+// hover and focus; otherwise the enclosure itself, rounded outward. A note
+// says what that means.
 import { UNIT_TEXT } from '../state/quantities.js';
-import { boundText, intervalText, quantityText, withUnit } from './format.js';
+import { quantityText, rangeText, valueText, withUnit } from './format.js';
 import { showNote } from './note.js';
 
-// The claim's numbers are the lesson's default case: plain, a_max is the
-// double 1.6249999999999998, shown 1.625000; certified, [.., 1.625001].
-const CERTIFIED_NOTE = 'Certified: each interval is rounded outward so that it contains the exact value for the numbers '
-  + 'as typed, which is why an end can differ in the last digit from the plain readout (the lesson’s 1.625000 is a '
-  + 'round-to-nearest display of 1.6249999999999998, just below the exact 1.625).';
+const CERTIFIED_NOTE = 'Certified: a value marked ✓ is the exact value for the numbers as typed, to the digits shown; '
+  + 'hover over or focus a ✓ for the interval that encloses it. A value in brackets is an interval rounded outward, '
+  + 'which contains the exact value. The data table and the CSV give the band’s enclosures.';
 // The core could not make every end the nearest double (bounds.tightest).
 const WIDER_NOTE = 'Here some ends are wider than the nearest doubles, as an input or a result is extremely large or '
   + 'small; they still contain the exact value.';
@@ -24,19 +24,37 @@ function certifiedNote({ certified, bounds }) {
 
 const UNAVAILABLE = '—';
 
-// values: a number, or its [lo, hi].
-function show(element, text, values) {
+// The certified mark after a value whose digits are certain: a focusable
+// image named by its enclosure, which the stylesheet shows on hover and focus.
+function certifiedMark(enclosure) {
+  const mark = document.createElement('span');
+  mark.className = 'certified-mark';
+  mark.tabIndex = 0;
+  mark.setAttribute('role', 'img');
+  mark.setAttribute('aria-label', `certified; the exact value lies in ${enclosure}`);
+  mark.dataset.enclosure = enclosure;
+  return mark;
+}
+
+// shown: { text, enclosure } (format.js); values: a number, or its [lo, hi].
+function show(element, { text, enclosure }, values) {
   element.textContent = text;
+  if (enclosure) element.append(certifiedMark(enclosure));
   element.dataset.value = [values].flat().map(String).join(',');
 }
 
 function clear(element) {
-  show(element, UNAVAILABLE, []);
+  show(element, { text: UNAVAILABLE, enclosure: null }, []);
 }
 
-// Certified, the core's worst error is an upper bound on the exact one.
-const worstErrorText = (x, unit, { certified, round }) => (certified
-  ? `at most ${withUnit(round.up(x, 6), unit)}` : quantityText(x, unit));
+const plainText = (x, unit) => ({ text: quantityText(x, unit), enclosure: null });
+
+// Certified, the worst error is the exact one's digits where they are
+// certain, else an upper bound on it.
+function worstErrorText(bounds, unit, round) {
+  const { text, enclosure } = round.bound(bounds.worstError, bounds.ends?.worstError, 6);
+  return { text: withUnit(text, unit), enclosure: enclosure && withUnit(enclosure, unit) };
+}
 
 // "N_min/J_min" with real subscripts.
 function quotientNode({ numerator, inertia }) {
@@ -75,25 +93,26 @@ export function createReadouts(root) {
   const extremes = readout('extremes');
   const note = root.querySelector('[data-part="certified-note"]');
 
-  function renderBounds(bounds, mode) {
-    const { round } = mode;
+  function renderBounds(bounds, { round }) {
     const { acceleration, torque } = UNIT_TEXT;
-    show(elements.torque, boundText(bounds.torque, torque, round), bounds.torque);
-    show(elements.numerator, intervalText(bounds.numerator, torque, round), bounds.numerator);
-    show(elements.acceleration, intervalText(bounds.acceleration, acceleration, round), bounds.acceleration);
-    show(elements['worst-error'], worstErrorText(bounds.worstError, acceleration, mode), bounds.worstError);
+    show(elements.torque, valueText(bounds.torque, torque, round), bounds.torque);
+    show(elements.numerator, rangeText(bounds.numerator, bounds.ends?.numerator, torque, round), bounds.numerator);
+    show(elements.acceleration, rangeText(bounds.acceleration, bounds.ends?.acceleration, acceleration, round),
+      bounds.acceleration);
+    show(elements['worst-error'], worstErrorText(bounds, acceleration, round), bounds.worstError);
     for (const cell of cells) {
       const [numerator, inertia] = cell.dataset.candidate.split('-');
       const candidate = bounds.candidates.find((c) => c.numerator === numerator && c.inertia === inertia);
       const attains = [candidate.attainsMin && 'min', candidate.attainsMax && 'max'].filter(Boolean);
-      show(cell, boundText(candidate.acceleration, '', round), candidate.acceleration);
+      show(cell, valueText(candidate.acceleration, '', round), candidate.acceleration);
       cell.dataset.attains = attains.join(' ');
     }
-    // A lower end of the box rounded down, an upper end up.
+    // Plain, the box's ends; certified, each end's own enclosure.
     for (const element of boxEnds) {
       const [range, end] = element.dataset.boxEnd.split('-');
-      const value = bounds.box[range][end === 'min' ? 0 : 1];
-      show(element, end === 'min' ? round.down(value, 6) : round.up(value, 6), value);
+      const index = end === 'min' ? 0 : 1;
+      const value = bounds.box[range][index];
+      show(element, valueText(bounds.ends ? bounds.ends[range][index] : value, '', round), value);
     }
     extremes.replaceChildren(...extremesSentence(bounds.candidates));
   }
@@ -108,14 +127,14 @@ export function createReadouts(root) {
       showNote(note, certifiedNote(result));
       if (bounds) renderBounds(bounds, result);
       if (model) {
-        show(elements['selected-j'], quantityText(model.j, UNIT_TEXT.inertia), model.j);
-        show(elements['selected-b'], quantityText(model.b, UNIT_TEXT.damping), model.b);
-        show(elements['selected-d'], quantityText(model.d, UNIT_TEXT.torque), model.d);
+        show(elements['selected-j'], plainText(model.j, UNIT_TEXT.inertia), model.j);
+        show(elements['selected-b'], plainText(model.b, UNIT_TEXT.damping), model.b);
+        show(elements['selected-d'], plainText(model.d, UNIT_TEXT.torque), model.d);
       }
       if (actual) {
-        show(elements['selected-acceleration'], quantityText(actual.acceleration, UNIT_TEXT.acceleration),
+        show(elements['selected-acceleration'], plainText(actual.acceleration, UNIT_TEXT.acceleration),
           actual.acceleration);
-        show(elements['selected-error'], quantityText(actual.error, UNIT_TEXT.acceleration), actual.error);
+        show(elements['selected-error'], plainText(actual.error, UNIT_TEXT.acceleration), actual.error);
       }
     },
   };

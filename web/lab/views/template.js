@@ -39,7 +39,7 @@ const LAB = `
           <input type="checkbox" role="switch" id="certified-switch" aria-describedby="certified-hint">
           <span>Certified</span>
         </label>
-        <p class="hint" id="certified-hint">Every end rounded outward, so each interval contains the exact value.</p>
+        <p class="hint" id="certified-hint">Exact digits marked ✓; any other value an interval rounded outward, so it contains the exact value.</p>
       </fieldset>
 
       <fieldset class="group" data-group="box">
