@@ -45,6 +45,20 @@ test('the CSV holds the sweep on screen, double for double, with the case in its
   await page.close();
 });
 
+test('the CSV\'s requests read as decimals (-1.86), and the kink at -0.3 is one row', async () => {
+  const page = await openLab(lab);
+  const { path } = await download(page, 'Download CSV');
+  const rows = (await readFile(path, 'utf8')).split('\r\n').filter((line) => /^-?\d/.test(line));
+  const requests = rows.map((row) => row.split(',')[0]);
+  assert.equal(requests.length, 201);
+  // -2, -1.98, ..., 2, each the decimal as written, no float noise.
+  assert.deepEqual(requests, Array.from({ length: 201 }, (_, i) => String(Number((-2 + 0.02 * i).toFixed(2)))));
+  assert.equal(requests[7], '-1.86');
+  assert.deepEqual(rows.filter((row) => row.startsWith('-0.3,')), ['-0.3,-0.7500000000000001,3.469446951953614e-17,-0.3,-0.409090909090909']);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 for (const colorScheme of ['light', 'dark']) test(`the PNG is the figure on white, 1920x1200, with the band in it (${colorScheme} screen)`, async () => {
   const page = await openLab(lab, '', { colorScheme });
   const { name, path } = await download(page, 'Download PNG');
