@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 import {
-  SCREENSHOTS, UNITS, assertBandPainted, bandPixels, certifiedBounds, core, datasets, exactBounds, fixtures, openEmbed,
+  EVERY_ENGINE, SCREENSHOTS, UNITS, chromiumOnly, assertBandPainted, bandPixels, certifiedBounds, core, datasets, exactBounds, fixtures, openEmbed,
   openLab, readouts, startHost, startLab,
 } from './harness.mjs';
 
@@ -59,7 +59,7 @@ let lab;
 before(async () => { lab = await startLab(); });
 after(async () => { await lab?.close(); });
 
-test('the switch: labelled, off by default, operated by click and by Space, kept in the URL', async () => {
+test('the switch: labelled, off by default, operated by click and by Space, kept in the URL', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   const toggle = switchOf(page);
   assert.equal(await toggle.isChecked(), false);
@@ -89,7 +89,7 @@ test('the switch: labelled, off by default, operated by click and by Space, kept
   await page.close();
 });
 
-test('the default case: [0.583333, 1.625000] plain, [0.583333, 1.625001] certified, each the JS API\'s', async () => {
+test('the default case: [0.583333, 1.625000] plain, [0.583333, 1.625001] certified, each the JS API\'s', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   const plain = await readouts(page);
   assert.equal(plain.acceleration.text, `[0.583333, 1.625000] ${UNITS.acceleration}`);
@@ -118,7 +118,7 @@ test('the default case: [0.583333, 1.625000] plain, [0.583333, 1.625001] certifi
   await page.close();
 });
 
-test('every preset in certified mode: the JS API\'s bounds, enclosing the seed\'s values', async () => {
+test('every preset in certified mode: the JS API\'s bounds, enclosing the seed\'s values', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?certified=1');
   for (const preset of fixtures.presets) {
     await page.getByRole('button', { name: preset.name, exact: true }).click();
@@ -140,7 +140,7 @@ test('every preset in certified mode: the JS API\'s bounds, enclosing the seed\'
   await page.close();
 });
 
-test('the band is the certified sweep, and the caption, description and data table say so', async () => {
+test('the band is the certified sweep, and the caption, description and data table say so', chromiumOnly('reads the data table with Playwright\'s locator.evaluateAll'), async () => {
   const page = await openLab(lab, '?certified=1&sJ=-1');
   const position = { ...fixtures.positions.interior, sJ: -1 };
   const model = core.selectedModel(defaults, position);
@@ -174,7 +174,7 @@ test('the band is the certified sweep, and the caption, description and data tab
   await page.close();
 });
 
-test('the CSV says its band is certified and holds the certified ends as full doubles', async () => {
+test('the CSV says its band is certified and holds the certified ends as full doubles', chromiumOnly('downloads through Playwright'), async () => {
   const page = await openLab(lab, '?preset=negative-acceleration&certified=1');
   const [file] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download CSV' }).click()]);
   assert.equal(file.suggestedFilename(), 'accel-band_negative-acceleration_certified.csv');
@@ -193,7 +193,7 @@ test('the CSV says its band is certified and holds the certified ends as full do
   await page.close();
 });
 
-test('the live region says the certified range, rounded outward, once the input pauses', async () => {
+test('the live region says the certified range, rounded outward, once the input pauses', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   const live = page.locator('[data-part="announcer"]');
   await switchOf(page).check();
@@ -205,7 +205,7 @@ test('the live region says the certified range, rounded outward, once the input 
   await page.close();
 });
 
-test('a ?certified=1 link opens certified; switching off takes it out of the URL', async () => {
+test('a ?certified=1 link opens certified; switching off takes it out of the URL', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?preset=negative-acceleration&certified=1');
   assert.equal(await switchOf(page).isChecked(), true);
   assert.equal(await noteShown(page), true);
@@ -220,7 +220,7 @@ test('a ?certified=1 link opens certified; switching off takes it out of the URL
   await page.close();
 });
 
-test('an input that breaks a rule: the core\'s message beside it and no band, as in plain mode', async () => {
+test('an input that breaks a rule: the core\'s message beside it and no band, as in plain mode', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?certified=1');
   for (const [key, bad] of [['rJ', 1], ['rB', 0.3], ['dMax', -1]]) {
     const params = { ...defaults, [key]: bad };
@@ -249,7 +249,7 @@ test('an input that breaks a rule: the core\'s message beside it and no band, as
   await page.close();
 });
 
-test('where the core cannot give the nearest doubles, the note says the ends may be wider', async () => {
+test('where the core cannot give the nearest doubles, the note says the ends may be wider', EVERY_ENGINE, async () => {
   const params = { ...defaults, aDes: 1e300, v: 1e-300 };
   assert.equal(certifiedBounds(params).tightest, false);
   const page = await openLab(lab, '?certified=1&aDes=1e300&v=1e-300');
@@ -261,7 +261,7 @@ test('where the core cannot give the nearest doubles, the note says the ends may
   await page.close();
 });
 
-test('embedded: the switch shows when controls= names it, and fits a 320 px frame', async () => {
+test('embedded: the switch shows when controls= names it, and fits a 320 px frame', chromiumOnly('presses a key on a locator (Playwright\'s locator.press)'), async () => {
   const host = await startHost(new URL(lab.url).origin);
   const { page, frame } = await openEmbed(lab, host, '?embed=1&controls=aDes,certified&presets=none', { width: 320, height: 700 });
   const toggle = frame.getByRole('switch', { name: 'Certified' });

@@ -5,7 +5,9 @@
 // sideways.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { SCREENSHOTS, exactBounds, fixtures, openEmbed, readouts, startHost, startLab } from './harness.mjs';
+import {
+  EVERY_ENGINE, SCREENSHOTS, chromiumOnly, exactBounds, fixtures, openEmbed, readouts, startHost, startLab,
+} from './harness.mjs';
 
 let lab;
 let host;
@@ -39,7 +41,7 @@ const overflow = (frame) => frame.evaluate(() => ({
   y: document.documentElement.scrollHeight - window.innerHeight,
 }));
 
-test('720x480 with two controls: the chosen parts, the height message, the frame sized to fit', async () => {
+test('720x480 with two controls: the chosen parts, the height message, the frame sized to fit', EVERY_ENGINE, async () => {
   const { page, frame } = await openEmbed(lab, host, '?embed=1&controls=aDes,rJ&presets=none', { width: 720, height: 480 });
   await page.screenshot({ path: `${SCREENSHOTS}embed-720x480.png` });
   assert.deepEqual(await frame.$$eval('.control', (controls) => controls.map((c) => c.dataset.key)), ['rJ', 'aDes']);
@@ -53,7 +55,7 @@ test('720x480 with two controls: the chosen parts, the height message, the frame
   assert.deepEqual(await outOfPanels(frame), []);
 
   // The host fits the frame to the message; then nothing scrolls inside it.
-  await page.evaluate(() => { document.querySelector('iframe').style.height = `${window.heights.at(-1).message.height}px`; });
+  await page.evaluate(() => window.startFitting());
   const { message, origin } = await settledHeight(page);
   assert.deepEqual(Object.keys(message).sort(), ['height', 'type', 'version']);
   assert.equal(origin, new URL(lab.url).origin);
@@ -69,7 +71,7 @@ test('720x480 with two controls: the chosen parts, the height message, the frame
   await page.close();
 });
 
-test('320 px wide with every control: no sideways scroll, and it grows with its content', async () => {
+test('320 px wide with every control: no sideways scroll, and it grows with its content', EVERY_ENGINE, async () => {
   const { page, frame } = await openEmbed(lab, host, '?embed=1', { width: 320, height: 480, fit: true });
   const first = await settledHeight(page);
   assert.deepEqual(await overflow(frame), { x: 0, y: 0 });
@@ -92,7 +94,7 @@ test('320 px wide with every control: no sideways scroll, and it grows with its 
   await page.close();
 });
 
-test('a preset list and the actions in an embed; the copied link keeps the embed', async () => {
+test('a preset list and the actions in an embed; the copied link keeps the embed', chromiumOnly('grants clipboard permissions through Playwright\'s browser context'), async () => {
   const { page, frame } = await openEmbed(lab, host, '?embed=1&controls=aDes,actions&presets=negative-acceleration,zero-acceleration-command',
     { width: 640, height: 480 });
   await frame.click('[data-preset="zero-acceleration-command"]');

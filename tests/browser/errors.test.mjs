@@ -3,7 +3,7 @@
 // when the value is fixed. A bad link opens the defaults with a note.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import { EVERY_ENGINE, datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
 
 const defaults = fixtures.defaults;
 const messageOf = (params) => fixtures.errors.find((e) => Object.entries(params)
@@ -26,7 +26,7 @@ before(async () => { lab = await startLab(); });
 after(async () => { await lab?.close(); });
 
 for (const [key, bad] of [['rJ', 1], ['rB', 0.3], ['rJ', -0.1], ['dMax', -1]]) {
-  test(`${key} = ${bad}: the core's message beside ${key}, no band, then recovery`, async () => {
+  test(`${key} = ${bad}: the core's message beside ${key}, no band, then recovery`, EVERY_ENGINE, async () => {
     const page = await openLab(lab);
     const message = messageOf({ [key]: bad });
     assert.ok(message, 'the fixture has this error');
@@ -47,7 +47,7 @@ for (const [key, bad] of [['rJ', 1], ['rB', 0.3], ['rJ', -0.1], ['dMax', -1]]) {
   });
 }
 
-test('moving the r_J slider past Jhat breaks the box, moving it back recovers', async () => {
+test('moving the r_J slider past Jhat breaks the box, moving it back recovers', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   const slider = page.locator('#lab-rJ-slider');
   await slider.fill('1.2');
@@ -60,7 +60,7 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
   await page.close();
 });
 
-test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', async () => {
+test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-jHat-box', '0.2');
   assert.equal(await page.textContent('#lab-jHat-message'), 'J_min = Jhat - rJ must be > 0, got 0');
@@ -70,7 +70,7 @@ test('lowering Jhat below r_J puts the message beside Jhat, the control just mov
   await page.close();
 });
 
-test('an empty number box asks for a number and removes the band', async () => {
+test('an empty number box asks for a number and removes the band', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-v-box', '');
   assert.equal(await page.textContent('#lab-v-message'), 'Enter a number.');
@@ -82,7 +82,7 @@ test('an empty number box asks for a number and removes the band', async () => {
   await page.close();
 });
 
-test('an empty sweep range keeps the readouts but draws no band', async () => {
+test('an empty sweep range keeps the readouts but draws no band', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-aFrom-box', '1');
   await page.fill('#lab-aTo-box', '1');
@@ -96,7 +96,7 @@ test('an empty sweep range keeps the readouts but draws no band', async () => {
   await page.close();
 });
 
-test('a position outside [-1, 1] drops the selected model but keeps the band', async () => {
+test('a position outside [-1, 1] drops the selected model but keeps the band', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-sJ-box', '2');
   assert.equal(await page.textContent('#lab-sJ-message'), fixtures.positionErrors[0].message);
@@ -110,7 +110,7 @@ test('a position outside [-1, 1] drops the selected model but keeps the band', a
   await page.close();
 });
 
-test('a link that breaks a rule opens on that case with the message', async () => {
+test('a link that breaks a rule opens on that case with the message', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?rJ=1');
   assert.equal(await page.textContent('#lab-rJ-message'), messageOf({ rJ: 1 }));
   assert.equal(await page.inputValue('#lab-rJ-box'), '1');
@@ -119,7 +119,7 @@ test('a link that breaks a rule opens on that case with the message', async () =
   await page.close();
 });
 
-test('garbage in the link gives a note and the defaults, never a blank page', async () => {
+test('garbage in the link gives a note and the defaults, never a blank page', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?jHat=abc&rJ=&v=1e999&preset=nonsense&colour=red&aDes=-1');
   const note = await page.textContent('#url-note');
   assert.ok(await page.isVisible('#url-note'));

@@ -1,13 +1,29 @@
-// Shared by the browser tests: the project's own server on a free port,
-// Debian's Chromium through playwright-core, pages that record every console
-// error and every request to another origin, and the readouts as data.
+// Shared by the browser tests: the project's own server on a free port, the
+// browser of the engine ENGINE names, pages that record every console error
+// and every request to another origin, and the readouts as data.
+//
+// ENGINE=chromium (the default): Debian's Chromium through playwright-core,
+// whose pages have all of Playwright. ENGINE=firefox or webkit: Firefox ESR or
+// WebKitGTK, whose pages have the portable page API
+// (engines/portable-page.mjs), the part of Playwright's that every engine has.
+// A test marked EVERY_ENGINE uses only that API and runs in all three; in a
+// file with one, every other test says why it is Chromium-only.
 import { mkdir, readFile } from 'node:fs/promises';
 import { createServer } from 'node:http';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import { loadCore } from '../../web/api/index.mjs';
 import { startServer } from '../../scripts/serve.mjs';
+
+export const ENGINES = ['chromium', 'firefox', 'webkit'];
+export const ENGINE = process.env.ENGINE || 'chromium';
+if (!ENGINES.includes(ENGINE)) throw new Error(`ENGINE=${ENGINE}: it is one of ${ENGINES.join(', ')}`);
+const engine = await import(`./engines/${ENGINE}.mjs`);
+
+// Test options: test(name, EVERY_ENGINE, fn) runs in every engine;
+// test(name, chromiumOnly('why'), fn) is skipped elsewhere, saying why.
+export const EVERY_ENGINE = Object.freeze({});
+export const chromiumOnly = (reason) => ({ skip: ENGINE !== 'chromium' && `Chromium only: ${reason}` });
 
 export { fixtures } from '../node/fixtures.mjs';
 
@@ -22,14 +38,12 @@ export const UNITS = { torque: 'N·m', inertia: 'kg·m²', damping: 'N·m·s/rad
 // The same core the page runs, for exact comparisons.
 export const core = await loadCore();
 
-// args: more Chromium flags (the fuzz test's memory measurement).
+// args: more Chromium flags (the fuzz test's memory measurement). browser is
+// Playwright's in Chromium, the engine's own elsewhere.
 export async function startLab({ args = [] } = {}) {
+  if (args.length && ENGINE !== 'chromium') throw new Error(`Chromium flags in ${ENGINE}: ${args.join(' ')}`);
   const server = await startServer({ port: 0 });
-  const browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--no-first-run', ...args],
-  });
+  const browser = await engine.launch({ args });
   return {
     url: server.url,
     browser,
@@ -51,13 +65,20 @@ frame.style.width = params.get('width') + 'px';
 frame.style.height = params.get('height') + 'px';
 document.body.append(frame);
 window.heights = [];
+let fit = params.has('fit');
 addEventListener('message', (event) => {
   const message = event.data;
   if (event.source !== frame.contentWindow) return;
   if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) return;
   window.heights.push({ message, origin: event.origin });
-  if (params.has('fit')) frame.style.height = message.height + 'px';
+  if (fit) frame.style.height = message.height + 'px';
 });
+// From now on as with fit: a frame that stops scrolling may lose its
+// scroll bar and so change height once more (Firefox's take room).
+window.startFitting = () => {
+  fit = true;
+  if (window.heights.length) frame.style.height = window.heights.at(-1).message.height + 'px';
+};
 `;
 const HOST_CSS = 'body { margin: 16px; background: #e5e7eb; } iframe { display: block; border: 1px solid #9ca3af; }';
 
@@ -91,30 +112,23 @@ export async function openEmbed(lab, host, query, { width, height, fit = false, 
   const page = await watchedPage(lab.browser, own, { viewport: { width: width + 48, height: 1000 }, initScript });
   const search = new URLSearchParams({ src: `${lab.url}${query}`, width, height, ...(fit ? { fit: '' } : {}) });
   await page.goto(`${host.url}host.html?${search}`);
-  const frame = await (await page.waitForSelector('iframe')).contentFrame();
+  const frame = await engine.contentFrame(page, 'iframe');
   await frame.waitForSelector('body[data-ready="true"]', { timeout: 10_000 });
   return { page, frame };
 }
 
-// Screenshots for a person to look at (not committed).
-export const SCREENSHOTS = fileURLToPath(new URL('../../build/screenshots/', import.meta.url));
+// Screenshots for a person to look at (not committed); Firefox's and WebKit's
+// in a folder of their own.
+export const SCREENSHOTS = fileURLToPath(new URL(`../../build/screenshots/${ENGINE === 'chromium' ? '' : `${ENGINE}/`}`, import.meta.url));
 await mkdir(SCREENSHOTS, { recursive: true });
 
 // A new page whose problems list collects console errors (CSP violations
 // among them), uncaught exceptions and every request isOwn refuses.
-// initScript runs in every frame before the page's own scripts.
-export async function watchedPage(browser, isOwn, { initScript, ...options } = {}) {
-  const page = await browser.newPage({ viewport: VIEWPORTS.desktop, ...options });
-  if (initScript) await page.addInitScript(initScript);
-  page.problems = [];
-  page.on('console', (message) => {
-    if (message.type() === 'error') page.problems.push(`console: ${message.text()}`);
-  });
-  page.on('pageerror', (error) => page.problems.push(`exception: ${error.message}`));
-  page.on('request', (request) => {
-    if (!isOwn(request.url())) page.problems.push(`foreign request: ${request.url()}`);
-  });
-  return page;
+// initScript runs in every frame before the page's own scripts (in WebKit,
+// after: engines/webkit.mjs). options: Playwright's page options; Firefox
+// and WebKit take viewport and initScript.
+export function watchedPage(browser, isOwn, options = {}) {
+  return engine.watchedPage(browser, isOwn, { viewport: VIEWPORTS.desktop, ...options });
 }
 
 // An init script recording every securitypolicyviolation in each frame, from

@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import {
-  UNITS, assertBandPainted, bandPixels, core, datasets, exactBounds, fixtures, openLab, readouts, startLab,
+  EVERY_ENGINE, UNITS, assertBandPainted, chromiumOnly, bandPixels, core, datasets, exactBounds, fixtures, openLab, readouts, startLab,
 } from './harness.mjs';
 
 const defaults = fixtures.defaults;
@@ -19,7 +19,7 @@ let lab;
 before(async () => { lab = await startLab(); });
 after(async () => { await lab?.close(); });
 
-test('dragging the a_des slider moves the number box, the readouts and the marker', async () => {
+test('dragging the a_des slider moves the number box, the readouts and the marker', chromiumOnly('drags the thumb with Playwright\'s mouse'), async () => {
   const page = await openLab(lab);
   const before = await datasets(page);
   const slider = page.locator('#lab-aDes-slider');
@@ -44,7 +44,7 @@ test('dragging the a_des slider moves the number box, the readouts and the marke
   await page.close();
 });
 
-test('typing a precise value in a number box moves the slider, the readouts and the band', async () => {
+test('typing a precise value in a number box moves the slider, the readouts and the band', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   const before = await datasets(page);
   await page.fill('#lab-rJ-box', '0.123456');
@@ -65,7 +65,7 @@ test('typing a precise value in a number box moves the slider, the readouts and 
   await page.close();
 });
 
-test('the keyboard steps a slider and the reset restores the default example', async () => {
+test('the keyboard steps a slider and the reset restores the default example', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   await page.focus('#lab-v-slider');
   await page.keyboard.press('ArrowLeft');
@@ -79,14 +79,14 @@ test('the keyboard steps a slider and the reset restores the default example', a
   await page.close();
 });
 
-test('the band is drawn shaded: a pixel inside it is blue, one above it is not', async () => {
+test('the band is drawn shaded: a pixel inside it is blue, one above it is not', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   assertBandPainted(assert, await bandPixels(page));
   assert.deepEqual(page.problems, []);
   await page.close();
 });
 
-test('the seed\'s "Try these comparisons" work', async () => {
+test('the seed\'s "Try these comparisons" work', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   const press = (name) => page.getByRole('button', { name, exact: true }).click();
   const candidates = () => page.$$eval('[data-candidate]', (cells) =>
@@ -118,7 +118,7 @@ test('the seed\'s "Try these comparisons" work', async () => {
   await page.close();
 });
 
-test('the sweep range sets the x axis and the a_des slider', async () => {
+test('the sweep range sets the x axis and the a_des slider', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-aFrom-box', '-4');
   await page.fill('#lab-aTo-box', '3');

@@ -4,7 +4,9 @@
 // ignored.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { UNITS, certifiedBounds, datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import {
+  EVERY_ENGINE, UNITS, certifiedBounds, chromiumOnly, datasets, exactBounds, fixtures, openLab, readouts, startLab,
+} from './harness.mjs';
 
 const defaults = fixtures.defaults;
 
@@ -27,7 +29,7 @@ let lab;
 before(async () => { lab = await startLab(); });
 after(async () => { await lab?.close(); });
 
-test('a preset, a named position and the sweep: the link names the preset and reloads the same lab', async () => {
+test('a preset, a named position and the sweep: the link names the preset and reloads the same lab', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   const entries = await page.evaluate(() => history.length);
   await page.getByRole('button', { name: 'Negative acceleration', exact: true }).click();
@@ -46,7 +48,7 @@ test('a preset, a named position and the sweep: the link names the preset and re
   await page.close();
 });
 
-test('every parameter changed off any preset round-trips exactly', async () => {
+test('every parameter changed off any preset round-trips exactly', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   // In the link's order: the core's parameters, the position, the sweep.
   const values = { jHat: '1.3', bHat: '0.15', rJ: '0.123456789', rB: '0.05', dMax: '0.3', v: '-0.5',
@@ -66,7 +68,7 @@ test('every parameter changed off any preset round-trips exactly', async () => {
   }
 });
 
-test('a preset can be named in the link, loosely, with single values on top', async () => {
+test('a preset can be named in the link, loosely, with single values on top', EVERY_ENGINE, async () => {
   const named = await openLab(lab, '?preset=inertia-uncertainty-only&aDes=0');
   const preset = fixtures.presets.find((p) => p.name === 'Inertia uncertainty only');
   assert.equal((await readouts(named)).acceleration.value, exactBounds({ ...defaults, ...preset.set, aDes: 0 }).acceleration);
@@ -79,7 +81,7 @@ test('a preset can be named in the link, loosely, with single values on top', as
   }
 });
 
-test('the certified switch and the view stay in the link', async () => {
+test('the certified switch and the view stay in the link', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?certified=1&controls=aDes,rJ&presets=zero-acceleration-command,negative-acceleration');
   assert.equal((await page.evaluate(() => window.accelLab.getState())).certified, true);
   // The lab computes what the link asks for, without the switch the view leaves out.
@@ -100,7 +102,7 @@ test('the certified switch and the view stay in the link', async () => {
   await page.close();
 });
 
-test('"Copy link" copies the permalink, which opens the same lab', async () => {
+test('"Copy link" copies the permalink, which opens the same lab', chromiumOnly('grants clipboard permissions through Playwright\'s browser context'), async () => {
   const page = await openLab(lab, '?preset=zero-acceleration-command');
   await page.context().grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(lab.url).origin });
   await page.fill('#lab-sJ-box', '-1');
@@ -116,7 +118,7 @@ test('"Copy link" copies the permalink, which opens the same lab', async () => {
   }
 });
 
-test('without a clipboard, "Copy link" shows the link selected', async () => {
+test('without a clipboard, "Copy link" shows the link selected', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   await page.evaluate(() => {
     Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new Error('denied')) } });
@@ -131,7 +133,7 @@ test('without a clipboard, "Copy link" shows the link selected', async () => {
   await page.close();
 });
 
-test('a bad view in the link is noted and ignored', async () => {
+test('a bad view in the link is noted and ignored', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?controls=aDes,bogus&presets=nope&embed=maybe&certified=2&preset=');
   const note = await page.textContent('#url-note');
   for (const part of ['unknown controls name "bogus"', 'unknown presets name "nope"', 'embed="maybe" is not 0 or 1',

@@ -3,7 +3,7 @@
 // decimals; data-value must be the core's double, unrounded.
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
-import { UNITS, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import { EVERY_ENGINE, UNITS, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
 
 const LAB_KEYS = new Set(['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes']);
 
@@ -31,12 +31,12 @@ before(async () => { lab = await startLab(); });
 after(async () => { await lab?.close(); });
 
 describe('seed cases opened as permalinks', () => {
-  test('covers the lab-expressible cases', () => {
+  test('covers the lab-expressible cases', EVERY_ENGINE, () => {
     assert.ok(labCases.length >= 9, `only ${labCases.length} cases`);
   });
 
   for (const c of labCases) {
-    test(c.name, async () => {
+    test(c.name, EVERY_ENGINE, async () => {
       const position = c.selected ? fixtures.positions[c.selected.position] : {};
       const query = new URLSearchParams(Object.entries({ ...c.params, ...position }).map(([k, v]) => [k, String(v)]));
       const page = await openLab(lab, `?${query}`);
@@ -66,7 +66,7 @@ describe('seed cases opened as permalinks', () => {
 });
 
 describe('presets', () => {
-  test('each button sets the state the seed describes', async () => {
+  test('each button sets the state the seed describes', EVERY_ENGINE, async () => {
     const page = await openLab(lab);
     for (const preset of fixtures.presets) {
       await page.getByRole('button', { name: preset.name, exact: true }).click();
@@ -80,7 +80,7 @@ describe('presets', () => {
     await page.close();
   });
 
-  test('a preset keeps the selected position, so the selected joint moves with the box', async () => {
+  test('a preset keeps the selected position, so the selected joint moves with the box', EVERY_ENGINE, async () => {
     const page = await openLab(lab);
     await page.getByRole('radio', { name: 'Upper-parameter example' }).check();
     assert.equal((await readouts(page))['selected-j'].text, `1.200000 ${UNITS.inertia}`);
@@ -94,7 +94,7 @@ describe('presets', () => {
     await page.close();
   });
 
-  test('named positions give the seed\'s selected models', async () => {
+  test('named positions give the seed\'s selected models', EVERY_ENGINE, async () => {
     const page = await openLab(lab);
     const names = { interior: 'Interior example', upper: 'Upper-parameter example',
       lower: 'Lower-parameter example', nominal: 'Nominal model' };

@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { pathToFileURL } from 'node:url';
 import {
-  UNITS, assertBandPainted, bandPixels, core, cspViolations, datasets, exactBounds, fixtures, readouts, recordViolations, startLab,
+  EVERY_ENGINE, UNITS, assertBandPainted, chromiumOnly, bandPixels, core, cspViolations, datasets, exactBounds, fixtures, readouts, recordViolations, startLab,
   watchedPage,
 } from './harness.mjs';
 
@@ -40,7 +40,7 @@ async function openFile(query = '') {
   return page;
 }
 
-test('opened from disk it draws the band and gives the seed\'s readouts', async () => {
+test('opened from disk it draws the band and gives the seed\'s readouts', EVERY_ENGINE, async () => {
   const page = await openFile();
   const shown = await readouts(page);
   assert.equal(shown.acceleration.text, `[${seed.expect.acceleration.join(', ')}] ${UNITS.acceleration}`);
@@ -56,7 +56,7 @@ test('opened from disk it draws the band and gives the seed\'s readouts', async 
   await page.close();
 });
 
-test('a link to the file opens that setup and is rewritten as the lab changes', async () => {
+test('a link to the file opens that setup and is rewritten as the lab changes', EVERY_ENGINE, async () => {
   const page = await openFile('?preset=negative-acceleration');
   const negative = fixtures.presets.find((p) => p.name === 'Negative acceleration');
   assert.equal((await readouts(page)).acceleration.text, `[${negative.expect.acceleration.join(', ')}] ${UNITS.acceleration}`);
@@ -66,7 +66,7 @@ test('a link to the file opens that setup and is rewritten as the lab changes', 
   await page.close();
 });
 
-test('everything is inline, under a hash-based CSP without unsafe-inline or unsafe-eval', async () => {
+test('everything is inline, under a hash-based CSP without unsafe-inline or unsafe-eval', chromiumOnly('reads the built file, with no browser: once is enough'), async () => {
   const html = await readFile(built, 'utf8');
   const policy = html.match(/<meta http-equiv="Content-Security-Policy" content="([^"]+)">/)[1];
   assert.match(policy, /default-src 'none'/);

@@ -3,8 +3,9 @@
 // both are HTML, which a canvas export would lose), on white and in the light
 // palette whatever the screen's: a transparent PNG loses its dark text on a
 // dark slide or in a dark-mode viewer.
-import { Legend } from 'chart.js';
+import { Legend, defaults, layouts } from 'chart.js';
 import { buildChart, captionLines, paletteOf, plot } from '../views/chart.js';
+import { fillHatted, measureHatted } from '../views/hats.js';
 
 const TITLE = 'Acceleration band of a robot joint under model uncertainty';
 const SIZE = { width: 960, height: 600 };
@@ -28,6 +29,44 @@ function legendLabels(chart) {
     lineDash: chart.data.datasets.find((set) => set.label === label).borderDash,
     ...shown,
   }));
+}
+
+// The case under the title, centred, one line each: a layout box of the
+// chart's, placed where Chart.js's subtitle would be (between the title and
+// the legend), and drawn by fillHatted, because Chart.js's own text loses
+// the hat of B̂ in WebKit.
+function caseLines(lines, { size, color, paddingBottom }) {
+  const lineHeight = size * 1.2;
+  return {
+    id: 'caseLines',
+    beforeInit(chart) {
+      const box = {
+        position: 'top',
+        weight: 1500,
+        fullSize: true,
+        options: {},
+        isHorizontal: () => true,
+        update(width) {
+          box.width = width;
+          box.height = lines.length * lineHeight + paddingBottom;
+        },
+        draw() {
+          const { ctx } = chart;
+          ctx.save();
+          ctx.font = `${size}px ${defaults.font.family}`;
+          ctx.fillStyle = color;
+          ctx.textAlign = 'left';
+          ctx.textBaseline = 'middle';
+          lines.forEach((line, i) => {
+            const left = box.left + (box.width - measureHatted(ctx, line)) / 2;
+            fillHatted(ctx, line, left, box.top + lineHeight * (i + 0.5));
+          });
+          ctx.restore();
+        },
+      };
+      layouts.addBox(chart, box);
+    },
+  };
 }
 
 const paper = {
@@ -55,10 +94,9 @@ export function figurePng(holder, result, state) {
     layout: { padding: 16 },
     plugins: {
       title: { display: true, text: TITLE, font: { size: 18, weight: '600' }, color: palette.text },
-      subtitle: { display: true, text: captionLines(result, state), font: { size: 13 }, color: palette.text, padding: { bottom: 8 } },
       legend: { display: true, labels: { usePointStyle: true, generateLabels: legendLabels, color: palette.text } },
     },
-  }, [paper]);
+  }, [paper, caseLines(captionLines(result, state), { size: 13, color: palette.text, paddingBottom: 8 })]);
   chart.resize(SIZE.width, SIZE.height);
   plot(chart, result, state);
   return new Promise((resolve, reject) => {

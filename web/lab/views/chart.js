@@ -4,16 +4,17 @@
 // same functions here, so the file shows what the screen shows.
 // Chart.js is imported piece by piece; Filler draws the band, without it the
 // band silently disappears. On the page the legend is HTML beside the canvas
-// (it wraps on a phone and can write subscripts); Legend, Title and SubTitle
-// are for the exported figure, which has no HTML around it.
+// (it wraps on a phone and can write subscripts); Legend and Title are for
+// the exported figure, which has no HTML around it.
 import {
-  Chart, Filler, Legend, LineController, LineElement, LinearScale, PointElement, SubTitle, Title, Tooltip,
+  Chart, Filler, Legend, LineController, LineElement, LinearScale, PointElement, Title, Tooltip,
 } from 'chart.js';
 import { caseSentence } from './case-text.js';
+import { hatNodes } from './hats.js';
 import { intervalText, quantityText, sixDecimals } from './format.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 
-Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title, SubTitle);
+Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title);
 
 // Chart.js draws dataset 0 last, i.e. on top: the marker, then the dashed
 // nominal line over the selected one (they coincide when the box collapses).
@@ -254,7 +255,7 @@ export function createChart(canvas, { emptyNote, captionText, description }) {
       captionText.replaceChildren(...captionLines(result, state).map((line, i) => {
         const span = document.createElement('span');
         span.className = i === 0 && result.sweep ? 'caption-case' : 'caption-request';
-        span.textContent = `${line} `;
+        span.append(...hatNodes(`${line} `));
         return span;
       }));
       description.textContent = shapeSentence(result);

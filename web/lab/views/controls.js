@@ -3,6 +3,7 @@
 // the core's message when the value breaks a rule. The sliders' keys and
 // drags go through slider-steps.js.
 import { decimalsOf, fixedText, spoken } from './format.js';
+import { hatNodes } from './hats.js';
 import { QUANTITIES } from '../state/quantities.js';
 import { fineStep, inputTarget, keyTarget } from './slider-steps.js';
 import { createControlMarkup } from './template.js';
@@ -33,7 +34,8 @@ function fillSymbol(element, symbol) {
     element.querySelector('.symbol').remove();
     return;
   }
-  element.querySelector('.symbol-base').textContent = symbol[0];
+  // The label says the quantity's name just after: a hat is only seen.
+  element.querySelector('.symbol-base').replaceChildren(...hatNodes(symbol[0], { spoken: false }));
   element.querySelector('sub').textContent = symbol[1];
 }
 

@@ -5,7 +5,9 @@
 // ids exist only for label and ARIA links, and every lab prefixes its own, so
 // two labs on one page never share one. The panels are headed but are not
 // landmarks: two labs on a page would repeat every landmark's name, and the
-// host page decides the landmarks (the lab's page puts it in <main>).
+// host page decides the landmarks (the lab's page puts it in <main>). Its Ĵ
+// and B̂ are given hats that every engine draws (hats.js).
+import { drawHats } from './hats.js';
 
 const LAB = `
 <div class="accel-lab">
@@ -191,6 +193,7 @@ function templates() {
   parsed ??= Object.fromEntries(Object.entries({ lab: LAB, control: CONTROL }).map(([name, html]) => {
     const template = document.createElement('template');
     template.innerHTML = html.trim();
+    drawHats(template.content);
     return [name, template.content.firstElementChild];
   }));
   return parsed;
