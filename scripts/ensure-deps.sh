@@ -6,8 +6,10 @@ cd "$(dirname "$0")/.."
 
 need=()
 have_pkg() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
+# The browsers: Chromium, Firefox ESR, and WebKitGTK's MiniBrowser (in
+# libwebkit2gtk-4.1-0) with its WebDriver, on an Xvfb display (xvfb-run needs xauth).
 for pkg in cmake g++ clang libclang-rt-14-dev clang-format libgtest-dev nlohmann-json3-dev libgmp-dev \
-  emscripten chromium; do
+  emscripten chromium firefox-esr webkit2gtk-driver xvfb xauth; do
   have_pkg "$pkg" || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then
@@ -26,6 +28,7 @@ fi
 stamp=node_modules/.package-lock.json
 if [ ! -f "$stamp" ] || [ package-lock.json -nt "$stamp" ]; then
   echo "ensure-deps: npm ci"
-  npm ci --no-audit --no-fund --loglevel=error ||
+  # The tests drive the Debian browsers above; no npm package may fetch one.
+  PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error ||
     { echo "ensure-deps: npm ci failed" >&2; exit 1; }
 fi

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The one test command (npm test): installs what is missing, builds, and runs
-# every suite: C++ (CTest), Node (the JS API) and the browser (Chromium).
+# every suite: C++ (CTest), Node (the JS API) and the browser (Chromium, then
+# the engine subset in Firefox and WebKit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -31,3 +32,9 @@ if [ ${#browser_tests[@]} -gt 0 ]; then
   echo "== Browser tests (Chromium)"
   node --test --test-concurrency=1 "${browser_tests[@]}"
 fi
+
+# The engine subset (tests marked EVERY_ENGINE) in the other two engines.
+echo "== Browser tests, engine subset (Firefox ESR, WebKitGTK)"
+for engine in firefox webkit; do
+  node scripts/test-browser.mjs --engine "$engine"
+done

@@ -1,10 +1,10 @@
 // Ĵ and B̂, the nominal inertia and damping, as every browser draws them.
 // WebKit (Safari's engine) draws no combining circumflex (U+0302) over a B,
 // neither in the page nor on a canvas, and a precomposed Ĵ is only as good as
-// the font. So a hatted letter is the plain letter with a hat glyph of its
-// own (U+02C6, a spacing letter every common font has) placed over it, and a
-// screen reader hears the quantity's name, "nominal damping", not a
-// combining character.
+// the font. So a hatted letter is the plain letter with a hat of its own
+// over it: in the page a hat glyph (U+02C6, a spacing letter every common
+// font has) placed by CSS, on a canvas two strokes. A screen reader hears the
+// quantity's name, "nominal damping", not a combining character.
 import { QUANTITIES } from '../state/quantities.js';
 
 const HAT = '\u02C6';
@@ -71,8 +71,9 @@ export function measureHatted(ctx, text) {
   return hatParts(text).reduce((width, part) => width + ctx.measureText(part.text ?? part.letter).width, 0);
 }
 
-// text on a canvas from x (ctx.textAlign 'left') at baseline y, each hatted
-// letter with its hat drawn just above the letter's top, whatever the font.
+// text on a canvas from x (ctx.textAlign 'left', the font in px) at y, each hatted
+// letter with a hat drawn as two strokes just above the letter's ink: no
+// glyph for it, as an engine's glyph metrics for a lone hat differ.
 export function fillHatted(ctx, text, x, y) {
   let left = x;
   for (const part of hatParts(text)) {
@@ -80,13 +81,19 @@ export function fillHatted(ctx, text, x, y) {
     ctx.fillText(shown, left, y);
     const letter = ctx.measureText(shown);
     if (part.letter) {
-      const hat = ctx.measureText(HAT);
-      const gap = letter.actualBoundingBoxAscent * 0.08;
-      // The hat's lowest ink (its descent, negative above the baseline) just over the letter's top.
-      const hatBaseline = y - letter.actualBoundingBoxAscent - gap - hat.actualBoundingBoxDescent;
-      // Ink centre over ink centre (ink spans x - actualBoundingBoxLeft to x + actualBoundingBoxRight).
-      const inkCentre = (metrics) => (metrics.actualBoundingBoxRight - metrics.actualBoundingBoxLeft) / 2;
-      ctx.fillText(HAT, left + inkCentre(letter) - inkCentre(hat), hatBaseline);
+      const em = Number(/([\d.]+)px/.exec(ctx.font)[1]);
+      const centre = left + (letter.actualBoundingBoxRight - letter.actualBoundingBoxLeft) / 2;
+      const base = y - letter.actualBoundingBoxAscent - 0.1 * em;
+      ctx.save();
+      ctx.strokeStyle = ctx.fillStyle;
+      ctx.lineWidth = 0.07 * em;
+      ctx.lineJoin = 'miter';
+      ctx.beginPath();
+      ctx.moveTo(centre - 0.2 * em, base);
+      ctx.lineTo(centre, base - 0.16 * em);
+      ctx.lineTo(centre + 0.2 * em, base);
+      ctx.stroke();
+      ctx.restore();
     }
     left += letter.width;
   }
