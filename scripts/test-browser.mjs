@@ -3,7 +3,9 @@
 // (the flag wins); Chromium is the default. Chromium runs every browser test;
 // Firefox and WebKit run the engine subset, the files with tests marked
 // EVERY_ENGINE (their other tests say why they are Chromium-only and skip).
-// Build first (scripts/build.sh); the browsers come from scripts/ensure-deps.sh.
+// Firefox and WebKit are started once for the run, and each file attaches to
+// them. Build first (scripts/build.sh); the browsers come from
+// scripts/ensure-deps.sh.
 import { spawnSync } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -27,7 +29,14 @@ const inSubset = (file) => readFileSync(join(ROOT, file), 'utf8').includes('EVER
 const files = named.length ? named : all.filter((file) => engine === 'chromium' || inSubset(file));
 
 const started = Date.now();
-const run = spawnSync(process.execPath, ['--test', '--test-concurrency=1', ...files],
-  { cwd: ROOT, stdio: 'inherit', env: { ...process.env, ENGINE: engine } });
+const { share } = await import(`../tests/browser/engines/${engine}.mjs`);
+const shared = share ? await share() : { env: {}, close() {} };
+let run;
+try {
+  run = spawnSync(process.execPath, ['--test', '--test-concurrency=1', ...files],
+    { cwd: ROOT, stdio: 'inherit', env: { ...process.env, ...shared.env, ENGINE: engine } });
+} finally {
+  await shared.close();
+}
 console.log(`test-browser: ${engine}, ${files.length} files, ${((Date.now() - started) / 1000).toFixed(0)} s`);
 process.exit(run.status ?? 1);

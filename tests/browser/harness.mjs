@@ -48,7 +48,7 @@ export async function startLab({ args = [] } = {}) {
     url: server.url,
     browser,
     async close() {
-      await browser.close();
+      await engine.close(browser);
       await server.close();
     },
   };

@@ -11,6 +11,8 @@ export function launch({ args = [] } = {}) {
   return chromium.launch({ executablePath: '/usr/bin/chromium', args: [...FLAGS, ...args] });
 }
 
+export const close = (browser) => browser.close();
+
 export async function watchedPage(browser, isOwn, { initScript, ...options } = {}) {
   const page = await browser.newPage(options);
   if (initScript) await page.addInitScript(initScript);

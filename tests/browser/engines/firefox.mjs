@@ -9,8 +9,28 @@ export { contentFrame } from './portable-page.mjs';
 
 const EXECUTABLE = '/usr/bin/firefox-esr';
 
-export async function launch() {
-  return puppeteer.launch({ browser: 'firefox', executablePath: EXECUTABLE, headless: true });
+// Starting Firefox costs more than most test files take, so a run of many
+// files (scripts/test-browser.mjs) starts one and names it in FIREFOX_BIDI;
+// each file connects to it in turn (Firefox takes one BiDi session at a time).
+const start = () => puppeteer.launch({ browser: 'firefox', executablePath: EXECUTABLE, headless: true });
+
+export function launch() {
+  const endpoint = process.env.FIREFOX_BIDI;
+  return endpoint ? puppeteer.connect({ browserWSEndpoint: endpoint, protocol: 'webDriverBiDi' }) : start();
+}
+
+// A connected browser is left running for the next file.
+export const close = (browser) => (process.env.FIREFOX_BIDI ? browser.disconnect() : browser.close());
+
+// The browser a run's files share: its environment for them, and its end.
+export async function share() {
+  const browser = await start();
+  const endpoint = browser.wsEndpoint();
+  await browser.disconnect();
+  return {
+    env: { FIREFOX_BIDI: endpoint },
+    close: async () => (await puppeteer.connect({ browserWSEndpoint: endpoint, protocol: 'webDriverBiDi' })).close(),
+  };
 }
 
 // Firefox fetches its own list-bullet font (-moz-bullet-font, in its user-agent

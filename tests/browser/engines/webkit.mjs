@@ -12,7 +12,8 @@
 // script runs at the same point, after the page's own.
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
-import { Builder, By, Key, Origin } from 'selenium-webdriver';
+import { Builder, By, Capabilities, Key, Origin, Session, WebDriver } from 'selenium-webdriver';
+import { Executor, HttpClient } from 'selenium-webdriver/http/index.js';
 import { portablePage } from './portable-page.mjs';
 
 export { contentFrame } from './portable-page.mjs';
@@ -53,9 +54,8 @@ function serial() {
   };
 }
 
-// The session: the driver on its own display, the window and frame commands
-// go to, and the windows of closed pages, kept for the next ones.
-export async function launch() {
+// A WebKitWebDriver on its own display, and a session of it.
+async function startSession() {
   const port = await freePort();
   const display = spawn('xvfb-run', ['-a', '-s', SCREEN, 'WebKitWebDriver', `--port=${port}`],
     { detached: true, stdio: 'ignore' });
@@ -73,20 +73,55 @@ export async function launch() {
       browserName: 'MiniBrowser',
       'webkitgtk:browserOptions': { binary: MINI_BROWSER, args: ['--automation'] },
     }).build();
-    return {
-      driver,
-      at: { window: await driver.getWindowHandle(), frame: null },
-      idle: [],
-      queue: serial(),
-      async close() {
-        await driver.quit();
-        stop();
-      },
-    };
+    return { driver, url, id: (await driver.getSession()).getId(), stop };
   } catch (error) {
     stop();
     throw error;
   }
+}
+
+// The session a test file works in: the window and frame commands go to, and
+// idle windows (of closed pages) for the next pages. Starting one costs
+// more than most test files take, so a run of many files
+// (scripts/test-browser.mjs) starts one and names it in WEBKIT_SESSION; each
+// file attaches to it in turn, and finds the windows earlier files left.
+export async function launch() {
+  const shared = process.env.WEBKIT_SESSION;
+  let own = null;
+  let driver;
+  if (shared) {
+    const [url, id] = shared.split(' ');
+    driver = new WebDriver(new Session(id, new Capabilities()), new Executor(new HttpClient(url)));
+  } else {
+    own = await startSession();
+    driver = own.driver;
+  }
+  const windows = await driver.getAllWindowHandles();
+  return {
+    driver,
+    at: { window: await driver.getWindowHandle(), frame: null },
+    idle: windows.map((window) => ({ main: { window, frame: null }, viewport: null })),
+    queue: serial(),
+    async close() {
+      if (!own) return;
+      await driver.quit();
+      own.stop();
+    },
+  };
+}
+
+export const close = (session) => session.close();
+
+// The session a run's files share: its environment for them, and its end.
+export async function share() {
+  const { driver, url, id, stop } = await startSession();
+  return {
+    env: { WEBKIT_SESSION: `${url} ${id}` },
+    async close() {
+      await driver.quit();
+      stop();
+    },
+  };
 }
 
 // Runs in the page (and in each frame reached): the recorder.
@@ -205,7 +240,7 @@ export async function watchedPage(session, isOwn, { viewport, initScript, ...res
   if (!reused) await driver.switchTo().newWindow('window');
   const main = reused?.main ?? { window: await driver.getWindowHandle(), frame: null };
   await enter(main);
-  if (reused && reused.viewport.width === viewport.width && reused.viewport.height === viewport.height) {
+  if (reused?.viewport && reused.viewport.width === viewport.width && reused.viewport.height === viewport.height) {
     chrome = reused.chrome;
   } else {
     await driver.manage().window().setRect(viewport);
