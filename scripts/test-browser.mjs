@@ -1,8 +1,9 @@
 // The browser tests in one engine: npm run test:browser [-- --engine
-// chromium|firefox|webkit] [test files]. The engine is also taken from ENGINE
-// (the flag wins); Chromium is the default. Chromium runs every browser test;
-// Firefox and WebKit run the engine subset, the files with tests marked
-// EVERY_ENGINE (their other tests say why they are Chromium-only and skip).
+// chromium|firefox|webkit] [--all] [test files]. The engine is also taken
+// from ENGINE (the flag wins); Chromium is the default. Chromium runs every
+// browser test; Firefox and WebKit run the engine subset: the tests marked
+// EVERY_ENGINE, and with --all those marked PORTABLE (in the files that have
+// EVERY_ENGINE tests; their other tests say why they are Chromium-only).
 // Firefox and WebKit are started once for the run, and each file attaches to
 // them. Build first (scripts/build.sh); the browsers come from
 // scripts/ensure-deps.sh.
@@ -22,11 +23,13 @@ if (!ENGINES.includes(engine)) {
   console.error(`test-browser: the engine is one of ${ENGINES.join(', ')}, got ${engine ?? 'nothing after --engine'}`);
   process.exit(2);
 }
-const named = args.filter((_, i) => flag < 0 || (i !== flag && i !== flag + 1));
+// --all: the PORTABLE tests too, which npm test leaves to Chromium.
+const all = args.includes('--all') ? { ENGINE_ALL: '1' } : {};
+const named = args.filter((arg, i) => arg !== '--all' && (flag < 0 || (i !== flag && i !== flag + 1)));
 
-const all = readdirSync(join(ROOT, TESTS)).filter((name) => name.endsWith('.test.mjs')).sort().map((name) => join(TESTS, name));
+const every = readdirSync(join(ROOT, TESTS)).filter((name) => name.endsWith('.test.mjs')).sort().map((name) => join(TESTS, name));
 const inSubset = (file) => readFileSync(join(ROOT, file), 'utf8').includes('EVERY_ENGINE');
-const files = named.length ? named : all.filter((file) => engine === 'chromium' || inSubset(file));
+const files = named.length ? named : every.filter((file) => engine === 'chromium' || inSubset(file));
 
 const started = Date.now();
 const { share } = await import(`../tests/browser/engines/${engine}.mjs`);
@@ -34,7 +37,7 @@ const shared = share ? await share() : { env: {}, close() {} };
 let run;
 try {
   run = spawnSync(process.execPath, ['--test', '--test-concurrency=1', ...files],
-    { cwd: ROOT, stdio: 'inherit', env: { ...process.env, ...shared.env, ENGINE: engine } });
+    { cwd: ROOT, stdio: 'inherit', env: { ...process.env, ...shared.env, ...all, ENGINE: engine } });
 } finally {
   await shared.close();
 }

@@ -9,8 +9,8 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 import {
-  EVERY_ENGINE, SCREENSHOTS, UNITS, chromiumOnly, assertBandPainted, bandPixels, certifiedBounds, core, datasets, exactBounds, fixtures, openEmbed,
-  openLab, readouts, startHost, startLab,
+  EVERY_ENGINE, PORTABLE, SCREENSHOTS, UNITS, assertBandPainted, bandPixels, certifiedBounds, chromiumOnly, core,
+  datasets, exactBounds, fixtures, openEmbed, openLab, readouts, startHost, startLab,
 } from './harness.mjs';
 
 const defaults = fixtures.defaults;
@@ -118,7 +118,7 @@ test('the default case: [0.583333, 1.625000] plain, [0.583333, 1.625001] certifi
   await page.close();
 });
 
-test('every preset in certified mode: the JS API\'s bounds, enclosing the seed\'s values', EVERY_ENGINE, async () => {
+test('every preset in certified mode: the JS API\'s bounds, enclosing the seed\'s values', PORTABLE, async () => {
   const page = await openLab(lab, '?certified=1');
   for (const preset of fixtures.presets) {
     await page.getByRole('button', { name: preset.name, exact: true }).click();
@@ -193,7 +193,7 @@ test('the CSV says its band is certified and holds the certified ends as full do
   await page.close();
 });
 
-test('the live region says the certified range, rounded outward, once the input pauses', EVERY_ENGINE, async () => {
+test('the live region says the certified range, rounded outward, once the input pauses', PORTABLE, async () => {
   const page = await openLab(lab);
   const live = page.locator('[data-part="announcer"]');
   await switchOf(page).check();
@@ -220,7 +220,7 @@ test('a ?certified=1 link opens certified; switching off takes it out of the URL
   await page.close();
 });
 
-test('an input that breaks a rule: the core\'s message beside it and no band, as in plain mode', EVERY_ENGINE, async () => {
+test('an input that breaks a rule: the core\'s message beside it and no band, as in plain mode', PORTABLE, async () => {
   const page = await openLab(lab, '?certified=1');
   for (const [key, bad] of [['rJ', 1], ['rB', 0.3], ['dMax', -1]]) {
     const params = { ...defaults, [key]: bad };
@@ -249,7 +249,7 @@ test('an input that breaks a rule: the core\'s message beside it and no band, as
   await page.close();
 });
 
-test('where the core cannot give the nearest doubles, the note says the ends may be wider', EVERY_ENGINE, async () => {
+test('where the core cannot give the nearest doubles, the note says the ends may be wider', PORTABLE, async () => {
   const params = { ...defaults, aDes: 1e300, v: 1e-300 };
   assert.equal(certifiedBounds(params).tightest, false);
   const page = await openLab(lab, '?certified=1&aDes=1e300&v=1e-300');

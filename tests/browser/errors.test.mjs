@@ -3,7 +3,7 @@
 // when the value is fixed. A bad link opens the defaults with a note.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { EVERY_ENGINE, datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import { EVERY_ENGINE, PORTABLE, datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
 
 const defaults = fixtures.defaults;
 const messageOf = (params) => fixtures.errors.find((e) => Object.entries(params)
@@ -60,7 +60,7 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
   await page.close();
 });
 
-test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', EVERY_ENGINE, async () => {
+test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-jHat-box', '0.2');
   assert.equal(await page.textContent('#lab-jHat-message'), 'J_min = Jhat - rJ must be > 0, got 0');
@@ -82,7 +82,7 @@ test('an empty number box asks for a number and removes the band', EVERY_ENGINE,
   await page.close();
 });
 
-test('an empty sweep range keeps the readouts but draws no band', EVERY_ENGINE, async () => {
+test('an empty sweep range keeps the readouts but draws no band', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-aFrom-box', '1');
   await page.fill('#lab-aTo-box', '1');
@@ -96,7 +96,7 @@ test('an empty sweep range keeps the readouts but draws no band', EVERY_ENGINE, 
   await page.close();
 });
 
-test('a position outside [-1, 1] drops the selected model but keeps the band', EVERY_ENGINE, async () => {
+test('a position outside [-1, 1] drops the selected model but keeps the band', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-sJ-box', '2');
   assert.equal(await page.textContent('#lab-sJ-message'), fixtures.positionErrors[0].message);
@@ -119,7 +119,7 @@ test('a link that breaks a rule opens on that case with the message', EVERY_ENGI
   await page.close();
 });
 
-test('garbage in the link gives a note and the defaults, never a blank page', EVERY_ENGINE, async () => {
+test('garbage in the link gives a note and the defaults, never a blank page', PORTABLE, async () => {
   const page = await openLab(lab, '?jHat=abc&rJ=&v=1e999&preset=nonsense&colour=red&aDes=-1');
   const note = await page.textContent('#url-note');
   assert.ok(await page.isVisible('#url-note'));

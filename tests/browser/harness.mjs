@@ -21,9 +21,15 @@ if (!ENGINES.includes(ENGINE)) throw new Error(`ENGINE=${ENGINE}: it is one of $
 const engine = await import(`./engines/${ENGINE}.mjs`);
 
 // Test options: test(name, EVERY_ENGINE, fn) runs in every engine;
-// test(name, chromiumOnly('why'), fn) is skipped elsewhere, saying why.
+// test(name, chromiumOnly('why'), fn) is skipped elsewhere, saying why;
+// test(name, PORTABLE, fn) runs in every engine too, but in Firefox and
+// WebKit only when ENGINE_ALL=1 (test:browser's --all): npm test keeps their
+// share short.
 export const EVERY_ENGINE = Object.freeze({});
 export const chromiumOnly = (reason) => ({ skip: ENGINE !== 'chromium' && `Chromium only: ${reason}` });
+export const PORTABLE = Object.freeze({
+  skip: ENGINE !== 'chromium' && !process.env.ENGINE_ALL && 'outside the engine subset (ENGINE_ALL=1 runs it)',
+});
 
 export { fixtures } from '../node/fixtures.mjs';
 

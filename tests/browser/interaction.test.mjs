@@ -4,7 +4,8 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import {
-  EVERY_ENGINE, UNITS, assertBandPainted, chromiumOnly, bandPixels, core, datasets, exactBounds, fixtures, openLab, readouts, startLab,
+  EVERY_ENGINE, PORTABLE, UNITS, assertBandPainted, bandPixels, chromiumOnly, core, datasets, exactBounds, fixtures,
+  openLab, readouts, startLab,
 } from './harness.mjs';
 
 const defaults = fixtures.defaults;
@@ -86,7 +87,7 @@ test('the band is drawn shaded: a pixel inside it is blue, one above it is not',
   await page.close();
 });
 
-test('the seed\'s "Try these comparisons" work', EVERY_ENGINE, async () => {
+test('the seed\'s "Try these comparisons" work', PORTABLE, async () => {
   const page = await openLab(lab);
   const press = (name) => page.getByRole('button', { name, exact: true }).click();
   const candidates = () => page.$$eval('[data-candidate]', (cells) =>
@@ -118,7 +119,7 @@ test('the seed\'s "Try these comparisons" work', EVERY_ENGINE, async () => {
   await page.close();
 });
 
-test('the sweep range sets the x axis and the a_des slider', EVERY_ENGINE, async () => {
+test('the sweep range sets the x axis and the a_des slider', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-aFrom-box', '-4');
   await page.fill('#lab-aTo-box', '3');

@@ -5,7 +5,8 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import {
-  EVERY_ENGINE, UNITS, certifiedBounds, chromiumOnly, datasets, exactBounds, fixtures, openLab, readouts, startLab,
+  EVERY_ENGINE, PORTABLE, UNITS, certifiedBounds, chromiumOnly, datasets, exactBounds, fixtures, openLab, readouts,
+  startLab,
 } from './harness.mjs';
 
 const defaults = fixtures.defaults;
@@ -68,7 +69,7 @@ test('every parameter changed off any preset round-trips exactly', EVERY_ENGINE,
   }
 });
 
-test('a preset can be named in the link, loosely, with single values on top', EVERY_ENGINE, async () => {
+test('a preset can be named in the link, loosely, with single values on top', PORTABLE, async () => {
   const named = await openLab(lab, '?preset=inertia-uncertainty-only&aDes=0');
   const preset = fixtures.presets.find((p) => p.name === 'Inertia uncertainty only');
   assert.equal((await readouts(named)).acceleration.value, exactBounds({ ...defaults, ...preset.set, aDes: 0 }).acceleration);
@@ -81,7 +82,7 @@ test('a preset can be named in the link, loosely, with single values on top', EV
   }
 });
 
-test('the certified switch and the view stay in the link', EVERY_ENGINE, async () => {
+test('the certified switch and the view stay in the link', PORTABLE, async () => {
   const page = await openLab(lab, '?certified=1&controls=aDes,rJ&presets=zero-acceleration-command,negative-acceleration');
   assert.equal((await page.evaluate(() => window.accelLab.getState())).certified, true);
   // The lab computes what the link asks for, without the switch the view leaves out.
@@ -118,7 +119,7 @@ test('"Copy link" copies the permalink, which opens the same lab', chromiumOnly(
   }
 });
 
-test('without a clipboard, "Copy link" shows the link selected', EVERY_ENGINE, async () => {
+test('without a clipboard, "Copy link" shows the link selected', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.evaluate(() => {
     Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new Error('denied')) } });
@@ -133,7 +134,7 @@ test('without a clipboard, "Copy link" shows the link selected', EVERY_ENGINE, a
   await page.close();
 });
 
-test('a bad view in the link is noted and ignored', EVERY_ENGINE, async () => {
+test('a bad view in the link is noted and ignored', PORTABLE, async () => {
   const page = await openLab(lab, '?controls=aDes,bogus&presets=nope&embed=maybe&certified=2&preset=');
   const note = await page.textContent('#url-note');
   for (const part of ['unknown controls name "bogus"', 'unknown presets name "nope"', 'embed="maybe" is not 0 or 1',

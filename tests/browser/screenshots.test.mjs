@@ -6,7 +6,9 @@
 // them). (Dark mode and 200 % zoom: accessibility.test.mjs.)
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { EVERY_ENGINE, SCREENSHOTS as outDir, VIEWPORTS, chromiumOnly, fixtures, openLab, startLab } from './harness.mjs';
+import {
+  EVERY_ENGINE, SCREENSHOTS as outDir, VIEWPORTS, chromiumOnly, fixtures, openLab, startLab,
+} from './harness.mjs';
 
 const slug = (name) => name.toLowerCase().replace(/[^a-z0-9]+/g, '-');
 

@@ -10,8 +10,8 @@ import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { pathToFileURL } from 'node:url';
 import {
-  EVERY_ENGINE, UNITS, assertBandPainted, chromiumOnly, bandPixels, core, cspViolations, datasets, exactBounds, fixtures, readouts, recordViolations, startLab,
-  watchedPage,
+  EVERY_ENGINE, UNITS, assertBandPainted, bandPixels, chromiumOnly, core, cspViolations, datasets, exactBounds,
+  fixtures, readouts, recordViolations, startLab, watchedPage,
 } from './harness.mjs';
 
 const built = new URL('../../build/dist/accel-lab.html', import.meta.url);
