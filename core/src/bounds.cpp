@@ -123,7 +123,15 @@ std::vector<double> band_requests(const ModelFamily& family, double velocity,
   return a_des;
 }
 
-constexpr int kMaxSweepPoints = 10'000'000;
+std::optional<InputError> check_points(double points) {
+  return first_broken(
+      [&] { return unless(points >= 2, "sweep points must be >= 2", points); },
+      [&] {
+        return unless(
+            points <= kMaxSweepPoints,
+            [] { return "sweep points must be <= " + std::to_string(kMaxSweepPoints); }, points);
+      });
+}
 
 }  // namespace
 
@@ -253,13 +261,7 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
             range.to);
       },
       [&] { return unless_finite("sweep to - from", range.to - range.from); },
-      [&] { return unless(range.points >= 2, "sweep points must be >= 2", range.points); },
-      [&] {
-        return unless(
-            range.points <= kMaxSweepPoints,
-            [] { return "sweep points must be <= " + std::to_string(kMaxSweepPoints); },
-            range.points);
-      },
+      [&] { return check_points(range.points); },
       [&] { return selected ? check_model(*selected) : std::nullopt; });
   if (broken) return *broken;
 
@@ -293,6 +295,14 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
     }
   }
   return band;
+}
+
+Result<int> sweep_points(double points) {
+  if (!(std::isfinite(points) && std::trunc(points) == points)) {
+    return *unless(false, "sweep points must be an integer", points);
+  }
+  if (auto broken = check_points(points)) return *broken;
+  return static_cast<int>(points);
 }
 
 }  // namespace accel

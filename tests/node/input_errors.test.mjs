@@ -120,13 +120,51 @@ test('every argument must be an object', () => {
   }
 });
 
-test('sweep points must be an integer within the core limit', () => {
-  const printed = [[2.5, '2.5'], [NaN, 'nan'], [Infinity, 'inf'], [1e10, '1e+10'], [-3e9, '-3e+09']];
-  for (const [points, text] of printed) {
+test('sweep points must be an integer within the core limit, whatever the int range', () => {
+  for (const [points, text] of [[2.5, '2.5'], [NaN, 'nan'], [Infinity, 'inf'], [-Infinity, '-inf']]) {
     throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points must be an integer, got ${text}`);
   }
-  throwsWith(() => core.sweep(defaults, { ...range, points: 10_000_001 }),
-    'sweep points must be <= 10000000, got 10000001');
+  // Integers beyond a C++ int get the core's rule and the number as given.
+  for (const [points, text] of [[10_000_001, '10000001'], [2 ** 31, '2147483648'], [1e10, '1e+10']]) {
+    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points must be <= 10000000, got ${text}`);
+  }
+  for (const [points, text] of [[1, '1'], [-(2 ** 31) - 1, '-2147483649'], [-3e9, '-3e+09']]) {
+    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points must be >= 2, got ${text}`);
+  }
+});
+
+test('the API\'s own errors carry the keys they concern, frozen', () => {
+  const keysOf = (call) => {
+    try {
+      call();
+    } catch (error) {
+      assert.ok(error instanceof AccelInputError);
+      assert.ok(Array.isArray(error.keys) && Object.isFrozen(error.keys), error.message);
+      return [error.message, error.keys];
+    }
+    assert.fail('no error');
+  };
+  const cases = [
+    [() => core.bounds({ ...defaults, jHat: '1' }), 'jHat must be a number, got string', ['jHat']],
+    [() => core.bounds({ ...defaults, rj: 1 }), 'unknown parameter rj', ['rj']],
+    [() => core.bounds({ ...defaults, certified: 1 }), 'certified must be true or false, got number', ['certified']],
+    [() => core.bounds({ ...defaults, certified: true, dMax: null }), 'dMax must be a number or a decimal string, got null', ['dMax']],
+    [() => core.sweep(defaults, { ...range, from: '-2' }), 'sweep from must be a number, got string', ['from']],
+    [() => core.sweep(defaults, { to: 2, points: 5 }), 'missing sweep key from', ['from']],
+    [() => core.sweep(defaults, { ...range, model: { ...model, j: undefined } }), 'missing model key j', ['j']],
+    [() => core.actual(defaults, { ...model, b: true }), 'model b must be a number, got boolean', ['b']],
+    [() => core.selectedModel(defaults, { ...position, sB: 'x' }), 'position sB must be a number, got string', ['sB']],
+    [() => core.trajectory(defaults, { v: [1, 'x'], aDes: [1, 1] }), 'samples v[1] must be a number, got string', ['v']],
+    [() => core.trajectory(defaults, { v: [1] }), 'missing samples key aDes', ['aDes']],
+    [() => core.formatUp(1, 31), 'decimals must be an integer from 0 to 30, got 31', ['decimals']],
+    [() => core.formatDown('1', 6), 'value must be a number, got string', ['value']],
+    [() => core.bounds(null), 'parameters must be an object, got null', []],
+  ];
+  for (const [call, message, keys] of cases) assert.deepEqual(keysOf(call), [message, keys]);
+  // The core's errors come with the core's keys, as an array too.
+  assert.equal(keysOf(() => core.bounds({ ...defaults, rJ: 1 }))[0], 'J_min = Jhat - rJ must be > 0, got 0');
+  assert.equal(new AccelInputError('m', ['rJ']).keys[0], 'rJ');
+  assert.deepEqual(new AccelInputError('m').keys, []);
 });
 
 test('the module stays usable after every kind of error', () => {

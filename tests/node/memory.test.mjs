@@ -14,7 +14,6 @@ const model = { j: 1.1, b: 0.25, d: -0.1 };
 test('a million bounds calls and ten thousand sweeps leave the memory as it was', async () => {
   const core = await loadCore();
   const range = { from: -2, to: 2, points: 1000, model };
-  // The first calls make the binding's lasting JS key strings.
   core.bounds(defaults);
   core.sweep(defaults, range);
   const before = core.memoryUsage();
@@ -34,7 +33,7 @@ test('a million bounds calls and ten thousand sweeps leave the memory as it was'
   for (let i = 0; i < 10_000; ++i) sum += core.sweep({ ...defaults, v: i % 7 - 3 }, range).hi[999];
 
   assert.deepEqual(core.memoryUsage(), before);
-  assert.ok(before.heapBytes > 0 && before.mallocBytes > 0 && before.valHandles > 0);
+  assert.ok(before.heapBytes > 0 && Number.isInteger(before.mallocBytes) && Number.isInteger(before.valHandles));
   // The loops computed real bounds: a_max over a_des in [-1, 1] at v = 1, and at a_des = 2 over v.
   assert.ok(Number.isFinite(sum) && sum > 0);
   assert.deepEqual(core.bounds(defaults).acceleration, [0.5833333333333334, 1.6249999999999998]);

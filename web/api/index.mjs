@@ -1,23 +1,20 @@
 // The acceleration-bound core for Node and browsers: loads the WebAssembly
-// module and gives its functions their JS form. Every rule and message is the
-// core's (see web/bindings/core_bindings.cpp); this file only finds the wasm
-// and turns the binding's failures into AccelInputError.
+// module and gives its functions their JS form. Every rule and message about
+// the model is the core's; read-arguments.mjs reads each call's arguments into
+// plain values first, and this file turns the binding's failures into
+// AccelInputError.
 import createAccelCore from '../../build/wasm/accel_core.mjs';
+import { AccelInputError } from './input-error.mjs';
+import { LIMITS, createReader } from './read-arguments.mjs';
+
+export { AccelInputError, LIMITS };
 
 const wasmFile = 'accel_core.wasm';
 const optionNames = ['wasmBinary', 'wasmUrl'];
 
-/** Invalid input; the message names the broken rule, as the core words it. */
-export class AccelInputError extends Error {
-  constructor(message) {
-    super(message);
-    this.name = 'AccelInputError';
-  }
-}
-
-// The binding returns its result, or the message of the first broken rule.
+// The binding returns its result, or { inputError, keys } for a broken rule.
 function unwrap(result) {
-  if (typeof result === 'string') throw new AccelInputError(result);
+  if (result.inputError !== undefined) throw new AccelInputError(result.inputError, result.keys);
   return result;
 }
 
@@ -50,19 +47,48 @@ export async function loadCore(options = {}) {
     locateFile: (path, prefix) =>
       path === wasmFile && wasmUrl !== undefined ? String(wasmUrl) : prefix + path,
   });
+  const read = createReader(module.parameterKeys());
+  const withCertified = { withCertified: true };
+  // Each call reads its arguments in order, so that a broken first argument is the one named.
   return Object.freeze({
-    bounds: (params) => unwrap(module.bounds(params)),
-    sweep: (params, range) => unwrap(module.sweep(params, range)),
-    actual: (params, model) => unwrap(module.actual(params, model)),
-    selectedModel: (params, position) => unwrap(module.selectedModel(params, position)),
-    trajectory: (params, samples) => unwrap(module.trajectory(params, samples)),
+    bounds(params) {
+      const { numbers, given, texts, certified } = read.parameters(params, withCertified);
+      return unwrap(module.bounds(numbers, given, texts, certified));
+    },
+    sweep(params, range) {
+      const { numbers, given, texts, certified } = read.parameters(params, withCertified);
+      const sweep = read.sweep(range);
+      return unwrap(module.sweep(numbers, given, texts, certified, sweep.range, sweep.model));
+    },
+    actual(params, model) {
+      const { numbers, given } = read.parameters(params);
+      return unwrap(module.actual(numbers, given, read.model(model)));
+    },
+    selectedModel(params, position) {
+      const { numbers, given } = read.parameters(params);
+      return unwrap(module.selectedModel(numbers, given, read.position(position)));
+    },
+    trajectory(params, samples) {
+      const { numbers, given } = read.parameters(params);
+      const { v, aDes } = read.samples(samples);
+      return unwrap(module.trajectory(numbers, given, v, aDes));
+    },
     // A certified end printed with `decimals` digits, rounded down or up.
-    formatDown: (value, decimals) => unwrap(module.formatDown(value, decimals)).text,
-    formatUp: (value, decimals) => unwrap(module.formatUp(value, decimals)).text,
+    formatDown(value, decimals) {
+      read.formatting(value, decimals);
+      return unwrap(module.formatDown(value, decimals));
+    },
+    formatUp(value, decimals) {
+      read.formatting(value, decimals);
+      return unwrap(module.formatUp(value, decimals));
+    },
     // A certified value [lo, hi] as a readout: { digits, lo, hi }, digits the
     // exact value's when both ends round to them (else null), lo and hi the
     // ends rounded outward; scientific notation beyond 1e6 and below 1e-4.
-    formatEnclosure: (enclosure, decimals) => unwrap(module.formatEnclosure(enclosure, decimals)),
+    formatEnclosure(enclosure, decimals) {
+      const [lo, hi] = read.enclosure(enclosure, decimals);
+      return unwrap(module.formatEnclosure(lo, hi, decimals));
+    },
     // For leak checks: the heap, the bytes malloc holds, and the JS values the binding holds.
     memoryUsage: () => ({
       heapBytes: module.HEAPU8.length,

@@ -1,6 +1,6 @@
 # The core as an ES module for browsers and Node, at a stable path:
 # build/wasm/accel_core.mjs and build/wasm/accel_core.wasm.
-add_executable(accel_core_wasm core_bindings.cpp)
+add_executable(accel_core_wasm core_bindings.cpp conversions.cpp)
 target_link_libraries(accel_core_wasm PRIVATE accel_core)
 set_target_properties(accel_core_wasm PROPERTIES
   OUTPUT_NAME accel_core
@@ -18,4 +18,8 @@ target_link_options(accel_core_wasm PRIVATE
   # The page runs under a strict Content-Security-Policy: no eval, no new Function.
   -sDYNAMIC_EXECUTION=0
   -sALLOW_MEMORY_GROWTH
+  # The largest call web/api/read-arguments.mjs lets through (a certified
+  # sweep of 10^7 points, about 0.8 GB) fits this with room to spare, so no
+  # allocation fails and aborts the module.
+  -sMAXIMUM_MEMORY=2GB
   -sFILESYSTEM=0)

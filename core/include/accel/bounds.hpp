@@ -149,6 +149,13 @@ struct SweepRange {
   int points;
 };
 
+// A sweep has from 2 to kMaxSweepPoints evenly spaced points.
+inline constexpr int kMaxSweepPoints = 10'000'000;
+// A count given as a double (a JS number) as the int a SweepRange holds: the
+// same rules as sweep_band's, and "must be an integer" for a fraction, NaN or
+// an infinity.
+Result<int> sweep_points(double points);
+
 // The band over requested accelerations at a fixed velocity. Besides the
 // evenly spaced points it holds the requests where N_min or N_max is zero:
 // a_min and a_max are piecewise linear with kinks only there, so straight

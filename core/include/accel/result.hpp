@@ -8,11 +8,16 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace accel {
 
+// keys: the API parameter keys (jHat, rJ, aDes, ...) of the values the broken
+// rule concerns, so that a front end can show the message beside them without
+// reading its words.
 struct InputError {
   std::string message;
+  std::vector<std::string> keys{};
 };
 
 template <typename T>
@@ -23,7 +28,8 @@ class Result {
 
   [[nodiscard]] bool ok() const { return std::holds_alternative<T>(state_); }
   [[nodiscard]] const T& value() const { return std::get<T>(state_); }
-  [[nodiscard]] const std::string& error() const { return std::get<InputError>(state_).message; }
+  [[nodiscard]] const InputError& input_error() const { return std::get<InputError>(state_); }
+  [[nodiscard]] const std::string& error() const { return input_error().message; }
 
  private:
   std::variant<T, InputError> state_;

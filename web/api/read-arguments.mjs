@@ -1,0 +1,150 @@
+// Reads the JS API's arguments into plain values before anything crosses into
+// the WebAssembly. A caller's object may run code when read: a getter, a
+// Proxy trap, a subclass's length. Read here, whatever it throws unwinds
+// through JS only; read by the binding, it would unwind through wasm frames,
+// skip their destructors and leave a val handle behind at every call, until
+// the module broke. So the binding gets only what this file builds: numbers,
+// Float64Arrays of its own and an array of strings.
+//
+// The rules here are JS's: each argument an object, no unknown key, each value
+// a number (or, in certified mode, a decimal string), and sizes the core's
+// memory holds. Every rule about the model is the core's. Each error carries
+// the keys it concerns, as the caller wrote them in that argument.
+import { AccelInputError } from './input-error.mjs';
+
+// The largest inputs the core takes, refused before they are copied into its
+// memory. A trajectory of 10^7 samples takes 48 bytes a sample (two inputs,
+// four outputs), 0.5 GB; the costliest call, a certified sweep of the core's
+// largest 10^7 points, about 0.8 GB; both fit the 2 GB maximum of
+// web/bindings/CMakeLists.txt. A decimal of 10^4 characters is longer than
+// the exact expansion of any double (at most 1,100 characters in fixed
+// notation), and each one is copied into that memory to be read.
+export const LIMITS = Object.freeze({ samples: 10_000_000, decimalCharacters: 10_000 });
+
+const typeName = (value) => (value === null ? 'null' : typeof value);
+
+const fail = (message, keys = []) => {
+  throw new AccelInputError(message, keys);
+};
+
+// A typed array's own length, which a subclass's length getter cannot change.
+const lengthOfTypedArray = Object.getOwnPropertyDescriptor(Object.getPrototypeOf(Float64Array.prototype), 'length').get;
+
+function checkObject(value, name) {
+  if (typeName(value) !== 'object') fail(`${name} must be an object, got ${typeName(value)}`);
+}
+
+// A misspelt key would otherwise be ignored, its value silently missing.
+function checkKeys(object, unknown, isKnown) {
+  for (const key of Object.keys(object)) if (!isKnown(key)) fail(`${unknown} ${key}`, [key]);
+}
+
+// The numbers under keys, in their order, every key required; also is a key
+// allowed besides them.
+function numbersOf(object, name, keys, also) {
+  checkObject(object, name);
+  checkKeys(object, `unknown ${name} key`, (key) => key === also || keys.includes(key));
+  return Float64Array.from(keys, (key) => {
+    const value = object[key];
+    if (value === undefined) fail(`missing ${name} key ${key}`, [key]);
+    if (typeof value !== 'number') fail(`${name} ${key} must be a number, got ${typeName(value)}`, [key]);
+    return value;
+  });
+}
+
+// One trajectory input as a Float64Array of its own.
+function samplesOf(samples, name, key) {
+  const isTyped = samples instanceof Float64Array;
+  if (!isTyped && !Array.isArray(samples)) {
+    fail(`${name} must be a Float64Array or an array of numbers, got ${typeName(samples)}`, [key]);
+  }
+  const count = isTyped ? lengthOfTypedArray.call(samples) : samples.length;
+  if (!(Number.isSafeInteger(count) && count >= 0)) fail(`${name} has no valid length`, [key]);
+  if (count > LIMITS.samples) fail(`${name} must have at most ${LIMITS.samples} samples, got ${count}`, [key]);
+  if (isTyped) return new Float64Array(samples);
+  const values = new Float64Array(count);
+  for (let i = 0; i < count; ++i) {
+    const value = samples[i];
+    if (typeof value !== 'number') fail(`${name}[${i}] must be a number, got ${typeName(value)}`, [key]);
+    values[i] = value;
+  }
+  return values;
+}
+
+function checkDecimals(decimals) {
+  if (typeof decimals !== 'number') fail(`decimals must be an integer from 0 to 30, got ${typeName(decimals)}`, ['decimals']);
+}
+
+/**
+ * The reader for a core whose parameters have these keys (the core's
+ * parameter_names(), in their order).
+ */
+export function createReader(parameterKeys) {
+  const isParameter = (key) => parameterKeys.includes(key);
+
+  // { numbers, given, texts, certified }: bit i of given marks parameter i as
+  // given, its value numbers[i], or texts[i] for a decimal string.
+  // withCertified: bounds and sweep also take the switch certified.
+  function parameters(object, { withCertified = false } = {}) {
+    checkObject(object, 'parameters');
+    checkKeys(object, 'unknown parameter', (key) => isParameter(key) || (withCertified && key === 'certified'));
+    const flag = withCertified ? object.certified : undefined;
+    if (flag !== undefined && typeof flag !== 'boolean') {
+      fail(`certified must be true or false, got ${typeName(flag)}`, ['certified']);
+    }
+    const certified = flag === true;
+    const numbers = new Float64Array(parameterKeys.length);
+    const texts = Array.from(parameterKeys, () => undefined);
+    let given = 0;
+    parameterKeys.forEach((key, i) => {
+      const value = object[key];
+      if (value === undefined) return;
+      given |= 1 << i;
+      if (typeof value === 'number') {
+        numbers[i] = value;
+      } else if (certified && typeof value === 'string') {
+        if (value.length > LIMITS.decimalCharacters) {
+          fail(`${key} must be a decimal of at most ${LIMITS.decimalCharacters} characters, got ${value.length}`, [key]);
+        }
+        texts[i] = value;
+      } else {
+        fail(`${key} must be a number${certified ? ' or a decimal string' : ''}, got ${typeName(value)}`, [key]);
+      }
+    });
+    return { numbers, given, texts, certified };
+  }
+
+  return {
+    parameters,
+    // { range: [from, to, points], model: [j, b, d] or undefined }
+    sweep(range) {
+      const numbers = numbersOf(range, 'sweep', ['from', 'to', 'points'], 'model');
+      const { model } = range;
+      return { range: numbers, model: model === undefined ? undefined : numbersOf(model, 'model', ['j', 'b', 'd']) };
+    },
+    model: (model) => numbersOf(model, 'model', ['j', 'b', 'd']),
+    position: (position) => numbersOf(position, 'position', ['sJ', 'sB', 'sD']),
+    samples(samples) {
+      checkObject(samples, 'samples');
+      checkKeys(samples, 'unknown samples key', (key) => key === 'v' || key === 'aDes');
+      const { v, aDes } = samples;
+      if (v === undefined) fail('missing samples key v', ['v']);
+      if (aDes === undefined) fail('missing samples key aDes', ['aDes']);
+      return { v: samplesOf(v, 'samples v', 'v'), aDes: samplesOf(aDes, 'samples aDes', 'aDes') };
+    },
+    // The arguments of formatDown and formatUp; the binding checks that decimals is a small integer.
+    formatting(value, decimals) {
+      if (typeof value !== 'number') fail(`value must be a number, got ${typeName(value)}`, ['value']);
+      checkDecimals(decimals);
+    },
+    // formatEnclosure's [lo, hi], as [lo, hi] of its own.
+    enclosure(enclosure, decimals) {
+      const ends = Array.isArray(enclosure) && enclosure.length === 2 ? [enclosure[0], enclosure[1]] : [];
+      if (!ends.every((end) => typeof end === 'number') || ends.length !== 2) {
+        fail('enclosure must be [lo, hi], two numbers', ['enclosure']);
+      }
+      checkDecimals(decimals);
+      return ends;
+    },
+  };
+}
