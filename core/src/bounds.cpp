@@ -123,6 +123,10 @@ std::vector<double> band_requests(const ModelFamily& family, double velocity,
   return a_des;
 }
 
+InputError out_of_range_at(double a_des) {
+  return InputError{"the band is out of double range at a_des = " + shortest_text(a_des)};
+}
+
 std::optional<InputError> check_points(double points) {
   return first_broken(
       [&] { return unless(points >= 2, "sweep points must be >= 2", points); },
@@ -246,8 +250,9 @@ Result<JointModel> model_at(const ModelFamily& family, const BoxPosition& positi
                     at_position(family.disturbance, position.disturbance)};
 }
 
-Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
-                        const std::optional<JointModel>& selected) {
+std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
+                                     const SweepRange& range,
+                                     const std::optional<JointModel>& selected, Band& band) {
   const auto broken = first_broken(
       [&] { return unless_finite("v", velocity); },
       [&] { return unless_finite("sweep from", range.from); },
@@ -263,15 +268,32 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
       [&] { return unless_finite("sweep to - from", range.to - range.from); },
       [&] { return check_points(range.points); },
       [&] { return selected ? check_model(*selected) : std::nullopt; });
-  if (broken) return *broken;
+  if (broken) return broken;
 
-  Band band;
   band.a_des = band_requests(family, velocity, range);
+  band.nominal = band.a_des;
+  if (!selected) return std::nullopt;
+  const std::vector<double>& a_des = band.a_des;
+  const JointModel model = *selected;
+  band.selected.resize(a_des.size());
+  for (std::size_t i = 0; i < a_des.size(); ++i) {
+    band.selected[i] = acceleration_of(model, nominal_torque(family, velocity, a_des[i]), velocity);
+  }
+  // Checked after the loop, which keeps it free of branches.
+  for (std::size_t i = 0; i < a_des.size(); ++i) {
+    if (!std::isfinite(band.selected[i])) return out_of_range_at(a_des[i]);
+  }
+  return std::nullopt;
+}
+
+Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
+                        const std::optional<JointModel>& selected) {
+  Band band;
+  if (auto broken = band_lines(family, velocity, range, selected, band)) return *broken;
   const std::vector<double>& a_des = band.a_des;
   const std::size_t n = a_des.size();
   band.a_min.resize(n);
   band.a_max.resize(n);
-  band.nominal = a_des;
   // A copy the output stores cannot alias, so the loop need not reload it.
   const ModelFamily f = family;
   for (std::size_t i = 0; i < n; ++i) {
@@ -280,18 +302,10 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
     band.a_min[i] = a.lo;
     band.a_max[i] = a.hi;
   }
-  if (selected) {
-    const JointModel model = *selected;
-    band.selected.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      band.selected[i] = acceleration_of(model, nominal_torque(f, velocity, a_des[i]), velocity);
-    }
-  }
-  // Checked after the loops, which keeps them free of branches.
+  // Checked after the loop, which keeps it free of branches.
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(band.a_min[i]) || !std::isfinite(band.a_max[i]) ||
-        (selected && !std::isfinite(band.selected[i]))) {
-      return InputError{"the band is out of double range at a_des = " + shortest_text(a_des[i])};
+    if (!std::isfinite(band.a_min[i]) || !std::isfinite(band.a_max[i])) {
+      return out_of_range_at(a_des[i]);
     }
   }
   return band;

@@ -623,12 +623,16 @@ Result<Band> certified_sweep_band(const IntervalParameterSet& parameters, const 
   at_zero.set("aDes", 0.0);
   const auto hull = certified_hull(at_zero);
   if (!hull.ok()) return InputError{hull.error()};
-  // The plain band checks the range and supplies the requests.
-  const auto plain = sweep_band(resolve_family(parameters.lower()).value(),
-                                *parameters.lower().velocity, range, selected);
-  if (!plain.ok()) return plain;
-
-  Band band = plain.value();
+  // The plain band's requests and lines, but not its ends: where those
+  // overflow, the certified ends are still an enclosure (an infinity on the
+  // outer side), as certified_bounds gives them.
+  Band band;
+  if (auto broken = band_lines(resolve_family(parameters.lower()).value(),
+                               *parameters.lower().velocity, range, selected, band)) {
+    return *broken;
+  }
+  band.a_min.resize(band.a_des.size());
+  band.a_max.resize(band.a_des.size());
   Hull h = hull.value();
   const Bounder bounder(h);
   const bool moderate_box = h.moderate;  // with aDes = 0

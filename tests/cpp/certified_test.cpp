@@ -602,5 +602,34 @@ TEST(CertifiedSweep, EachPointIsTheCertifiedBound) {
             "give either aDes or torque, not both");
 }
 
+// J_min = 1 - 0.9999999999999998 is about 2.2e-16, so at |a_des| near 1e300
+// the exact band leaves the doubles: the plain band cannot be drawn there,
+// but the certified one is still each request's certified bound, an infinity
+// on the outer side, as certified_bounds gives it.
+TEST(CertifiedSweep, ABandBeyondTheDoublesIsStillEnclosed) {
+  ParameterSet p = lesson(0);
+  p.r_j = 0.9999999999999998;
+  const SweepRange range{-1e300, 1e300, 5};
+  EXPECT_EQ(sweep_band(resolve_family(p).value(), 1, range).error(),
+            "the band is out of double range at a_des = -1e+300");
+  const JointModel selected{1.5, 0.2, 0};
+  const auto band = certified_sweep_band(IntervalParameterSet::points(p), range, selected);
+  ASSERT_TRUE(band.ok()) << band.error();
+  EXPECT_EQ(band.value().a_min.front(), -kInf);
+  EXPECT_EQ(band.value().a_max.back(), kInf);
+  for (std::size_t i = 0; i < band.value().a_des.size(); ++i) {
+    p.a_des = band.value().a_des[i];
+    const CertifiedBounds b = certified(p);
+    EXPECT_EQ(band.value().a_min[i], b.acceleration.lo) << i;
+    EXPECT_EQ(band.value().a_max[i], b.acceleration.hi) << i;
+    EXPECT_EQ(band.value().nominal[i], p.a_des.value());
+    EXPECT_TRUE(std::isfinite(band.value().selected[i]));
+  }
+  // A selected model's line is a value: beyond the doubles it cannot be drawn.
+  EXPECT_EQ(certified_sweep_band(IntervalParameterSet::points(p), range, JointModel{1e-300, 0, 0})
+                .error(),
+            "the band is out of double range at a_des = -1e+300");
+}
+
 }  // namespace
 }  // namespace accel

@@ -171,4 +171,12 @@ struct Band {
 Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
                         const std::optional<JointModel>& selected = std::nullopt);
 
+// What a band holds besides its ends, which certified_sweep_band shares: the
+// requests, the nominal line and the selected model's line, after the checks
+// of v, the range and the model, and of the selected line (a value, which
+// must be a finite double to be drawn). a_min and a_max are left empty.
+std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
+                                     const SweepRange& range,
+                                     const std::optional<JointModel>& selected, Band& band);
+
 }  // namespace accel

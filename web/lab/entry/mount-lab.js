@@ -19,6 +19,7 @@ import { createReadouts } from '../views/readouts.js';
 import { createState } from '../state/state.js';
 import { createSwitches } from '../views/switches.js';
 import { createLabMarkup } from '../views/template.js';
+import { typedPatch } from '../state/typed-numbers.js';
 import { queryFor } from '../state/url.js';
 
 // Where each quantity's control sits, in order.
@@ -84,9 +85,9 @@ export async function mountLab(element, options = {}) {
   // controls at once and only the numbers wait.
   const state = createState(initial);
   let lastEdited = null;
-  const controls = createControls(idFor, (key, value) => {
+  const controls = createControls(idFor, (key, value, text) => {
     lastEdited = key;
-    state.set({ [key]: value });
+    state.set(typedPatch(key, value, text));
   });
   for (const [name, keys] of Object.entries(CONTROL_GROUPS)) {
     controls.mount(part(name), keys.filter((key) => view.controls.includes(key)));

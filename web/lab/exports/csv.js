@@ -21,9 +21,10 @@ function header({ model, certified }, state, link) {
     'Acceleration band of a robot joint: J a = tau - B v + d under the nominal command tau = Jhat a_des + Bhat v',
     'a_min, a_max bound a over the box J in [jHat - rJ, jHat + rJ], B in [bHat - rB, bHat + rB], d in [-dMax, dMax]',
     ...(certified ? [CERTIFIED_LINE] : []),
+    // Certified, each as the text it was read as.
     ...PARAMETER_KEYS.filter((key) => key !== 'aDes').map((key) => {
       const { name, unit } = QUANTITIES[key];
-      return `${key} = ${number(state[key])} ${unit.ascii} (${name})`;
+      return `${key} = ${(certified && state.typed[key]) || number(state[key])} ${unit.ascii} (${name})`;
     }),
   ];
   if (model) {

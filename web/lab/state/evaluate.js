@@ -1,49 +1,51 @@
 // Asks the core everything the page shows for one state, and turns each
-// rejected input into a message addressed to the controls it names. In
-// certified mode the band and the bounds are the core's certified ones and
-// are printed outward; the selected model stays plain, since one model's
-// acceleration is a value, not a bound.
+// rejected input into a message addressed to the controls of the keys it
+// carries. In certified mode the band and the bounds are the core's certified
+// ones and are printed outward; the selected model stays plain, since one
+// model's acceleration is a value, not a bound.
 import { AccelInputError } from '../../api/index.mjs';
 import { NEAREST, outward } from '../views/format.js';
 import { NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
+import { roundsToZero } from './typed-numbers.js';
 
-// The core's messages use the lesson's symbols ("J_min = Jhat - rJ must be
-// > 0, got 0"); these are the symbols that name a control.
-const SYMBOL_KEYS = {
-  Jhat: 'jHat', Bhat: 'bHat', rJ: 'rJ', rB: 'rB', D: 'dMax', v: 'v', a_des: 'aDes',
-  sJ: 'sJ', sB: 'sB', sD: 'sD', 'sweep from': 'aFrom', 'sweep to': 'aTo',
-};
-const SYMBOL_PATTERN = /sweep from|sweep to|[A-Za-z_]+/g;
-
-function keysNamedIn(message) {
-  const keys = (message.match(SYMBOL_PATTERN) ?? []).map((word) => SYMBOL_KEYS[word]).filter(Boolean);
-  return [...new Set(keys)];
-}
+// An error's keys are those of the argument it concerns; the sweep's range
+// keys are the plot's aFrom and aTo. Every other key is the state's own.
+const SWEEP_RANGE_KEYS = { from: 'aFrom', to: 'aTo' };
 
 // Runs one core call; a rejected input becomes an entry in errors, anything
 // else is a bug and propagates.
-function attempt(errors, call) {
+function attempt(errors, call, keyNames = {}) {
   try {
     return call();
   } catch (error) {
     if (!(error instanceof AccelInputError)) throw error;
-    errors.push({ message: error.message, keys: keysNamedIn(error.message) });
+    errors.push({ message: error.message, keys: error.keys.map((key) => keyNames[key] ?? key) });
     return undefined;
   }
 }
 
 // The page's certified mode answers for the numbers as typed, so each
 // parameter goes to the core as decimal text, which it reads as that exact
-// real (the text "0.2" is the real 0.2, which no double equals). String(x) is
-// the shortest decimal that rounds to x, and a decimal of up to 15
-// significant digits (in the normal range of doubles) survives the trip
-// through a double, so for any such entry it is the typed number itself
-// (written "0.2" for a typed "0.20"). A longer entry was already rounded to a
-// double when the number box or the link was read; its shortest text is what
-// the lab holds, and what its link says.
-function certifiedParameters(params) {
-  const texts = Object.fromEntries(Object.entries(params).map(([key, value]) => [key, String(value)]));
+// real (the text "0.2" is the real 0.2, which no double equals): the text it
+// was typed as where that says more than its double (typed-numbers.js), and
+// otherwise the shortest decimal that rounds to the double, which is the
+// typed number itself (written "0.2" for a typed "0.20").
+function certifiedParameters(params, typed) {
+  const texts = Object.fromEntries(Object.entries(params).map(([key, value]) => [key, typed[key] ?? String(value)]));
   return { ...texts, certified: true };
+}
+
+// Numbers a box or a link gave that the state holds as their doubles: a
+// nonzero one that reads as 0 would silently drop out. Certified mode reads
+// the model's numbers as typed instead; the position and the sweep stay doubles.
+function roundedToZero(state) {
+  const asDoubles = NUMBER_KEYS.filter((key) => !(state.certified && PARAMETER_KEYS.includes(key)));
+  return asDoubles.filter((key) => state.typed[key] !== undefined && roundsToZero(state.typed[key], state[key]))
+    .map((key) => ({
+      message: `${state.typed[key]} rounds to 0, the nearest number the lab holds${PARAMETER_KEYS.includes(key)
+        ? '; Certified reads it as typed' : ''}.`,
+      keys: [key],
+    }));
 }
 
 // Each stage needs the previous one: no selected model without a valid box,
@@ -58,15 +60,19 @@ export function evaluate(core, state) {
     message: 'Enter a number.',
     keys: [key],
   }));
+  errors.push(...roundedToZero(state));
   if (errors.length > 0) return { ...mode, errors };
 
   const params = pick(state, PARAMETER_KEYS);
-  const asked = certified ? certifiedParameters(params) : params;
+  const asked = certified ? certifiedParameters(params, state.typed) : params;
   const bounds = attempt(errors, () => core.bounds(asked));
   if (!bounds) return { ...mode, errors };
   const model = attempt(errors, () => core.selectedModel(params, pick(state, POSITION_KEYS)));
   const actual = model && attempt(errors, () => core.actual(params, model));
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
-  const sweep = attempt(errors, () => core.sweep(asked, model ? { ...range, model } : range));
-  return { ...mode, bounds, model, actual, sweep, errors };
+  const sweep = attempt(errors, () => core.sweep(asked, model ? { ...range, model } : range), SWEEP_RANGE_KEYS);
+  // The parameters certified mode read as typed rather than as their doubles, for the note that says so.
+  const asTyped = certified ? PARAMETER_KEYS.filter((key) => state.typed[key] !== undefined)
+    .map((key) => ({ key, text: state.typed[key], value: state[key] })) : [];
+  return { ...mode, bounds, model, actual, sweep, errors, asTyped };
 }

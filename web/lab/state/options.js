@@ -5,6 +5,8 @@
 // text into these values and notes what it cannot use instead.
 import { FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
 import { PRESETS, findPreset, matchingPreset, presetParameters, presetSlug } from './presets.js';
+import { mergeState } from './state.js';
+import { textBeyondDouble } from './typed-numbers.js';
 
 // controls= names each quantity's control, each switch (certified), the
 // named positions of the selected model, the reset button and the actions
@@ -20,6 +22,9 @@ const VIEW_OPTIONS = ['embed', ...Object.keys(LISTS)];
 export const LINK_KEYS = [...STATE_OPTIONS, ...VIEW_OPTIONS];
 // id prefixes every id inside the lab, so it must be a valid start of one.
 const MOUNT_OPTIONS = ['id', 'linkBase'];
+// The page's own option, which a host has no use for: the texts a link typed
+// the numbers as ({ aDes: '1e-400' }), so that certified mode reads them so.
+export const TYPED_TEXTS = Symbol('the texts the link typed its numbers as');
 const ID_PATTERN = /^[A-Za-z][\w-]{0,39}$/;
 
 const fail = (message) => { throw new TypeError(message); };
@@ -66,7 +71,14 @@ export function applyState(current, patch) {
   if (unknown) fail(`unknown state key ${unknown[0]}`);
   entries.forEach(([key, value]) => checkStateValue(key, value));
   const { preset, ...values } = Object.fromEntries(entries);
-  return { ...current, ...(preset ? presetParameters(findPreset(preset)) : {}), ...values };
+  return mergeState(current, { ...(preset ? presetParameters(findPreset(preset)) : {}), ...values });
+}
+
+// The texts of state's numbers that say more than them (a key's text must still read as its number).
+function typedTexts(state, texts = {}) {
+  const beyond = Object.entries(texts).filter(([key, text]) => NUMBER_KEYS.includes(key) && typeof text === 'string'
+    && Number(text) === state[key] && textBeyondDouble(text, state[key]) !== undefined);
+  return Object.fromEntries(beyond);
 }
 
 // mountLab's options as { state, view, id, linkBase }; id and linkBase are
@@ -92,11 +104,14 @@ export function readOptions(options) {
   if (linkBase !== undefined && !(typeof linkBase === 'string' || linkBase instanceof URL)) {
     fail(`linkBase must be a string or a URL, got ${describe(linkBase)}`);
   }
-  return { state: applyState(INITIAL_STATE, statePatch), view: Object.freeze(view), id, linkBase };
+  const state = applyState(INITIAL_STATE, statePatch);
+  return { state: mergeState(state, { typed: typedTexts(state, options[TYPED_TEXTS]) }), view: Object.freeze(view), id, linkBase };
 }
 
-// What getState() gives: the state and the preset it matches, or null.
+// What getState() gives: the state and the preset it matches, or null; the
+// typed texts stay the lab's own.
 export function publicState(state) {
   const preset = matchingPreset(state);
-  return { ...state, preset: preset ? presetSlug(preset) : null };
+  const { typed, ...values } = state;
+  return { ...values, preset: preset ? presetSlug(preset) : null };
 }

@@ -25,7 +25,9 @@ export function presetParameters(preset) {
   return { ...pick(INITIAL_STATE, PARAMETER_KEYS), ...preset.set };
 }
 
-const sameValues = (state, values) => Object.entries(values).every(([key, value]) => state[key] === value);
+// A number typed as a text that says more than it (state.typed) is not the preset's.
+const sameValues = (state, values) => Object.entries(values)
+  .every(([key, value]) => state[key] === value && state.typed?.[key] === undefined);
 
 export function matchingPreset(state) {
   return PRESETS.find((preset) => sameValues(state, presetParameters(preset)));
@@ -51,7 +53,8 @@ export function describeCase(state) {
   const matching = matchingPreset(state);
   const preset = matching === PRESETS[0] ? undefined : matching;
   const start = preset ? { ...INITIAL_STATE, ...presetParameters(preset) } : INITIAL_STATE;
-  const changes = NUMBER_KEYS.filter((key) => Number.isFinite(state[key]) && state[key] !== start[key])
+  const changes = NUMBER_KEYS
+    .filter((key) => Number.isFinite(state[key]) && (state[key] !== start[key] || state.typed?.[key] !== undefined))
     .map((key) => [key, state[key]]);
   return { preset, changes };
 }

@@ -51,9 +51,11 @@ export const UNIT_TEXT = Object.fromEntries(Object.entries(UNITS).map(([k, u]) =
 export const UNIT_ASCII = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.ascii]));
 export const UNIT_SPOKEN = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.spoken]));
 
+// typed: the texts numbers were typed as, where they say more (state.js).
 export const INITIAL_STATE = Object.freeze({
   ...Object.fromEntries(NUMBER_KEYS.map((key) => [key, QUANTITIES[key].initial])),
   certified: false,
+  typed: Object.freeze({}),
 });
 
 export function pick(state, keys) {

@@ -5,9 +5,10 @@
 // A key given twice takes its last value (so a parameter appended to a copied
 // link overrides it), with a note. queryFor writes the options back, naming
 // only what differs from the default example.
-import { DEFAULT_VIEW, LINK_KEYS, LISTS } from './options.js';
+import { DEFAULT_VIEW, LINK_KEYS, LISTS, TYPED_TEXTS } from './options.js';
 import { describeCase, findPreset, presetSlug } from './presets.js';
 import { FLAG_KEYS, NUMBER_KEYS } from './quantities.js';
+import { DECIMAL } from './typed-numbers.js';
 
 const SWITCHES = [...FLAG_KEYS, 'embed'];
 const BOOLEANS = new Map([['1', true], ['true', true], ['0', false], ['false', false]]);
@@ -18,11 +19,6 @@ function quoted(text) {
   const short = text.length > 40 ? `${text.slice(0, 40)}…` : text;
   return `"${short.replace(/[\p{Cc}\p{Cf}]/gu, '\uFFFD')}"`;
 }
-
-// A decimal number as people write one. Number() would also take '', '0x10',
-// 'Infinity' and '0b1'. No nested quantifiers, so a 10 kB string costs
-// linear time.
-const DECIMAL = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
 
 function readNumber(key, text, notes) {
   const written = text.trim();
@@ -69,6 +65,8 @@ export function readQuery(search) {
     count.set(key, (count.get(key) ?? 0) + 1);
   }
   const options = {};
+  // Each number's text too: certified mode reads it as typed.
+  const texts = {};
   const notes = [];
   for (const [key, text] of last) {
     if (!LINK_KEYS.includes(key)) {
@@ -77,9 +75,11 @@ export function readQuery(search) {
     }
     if (count.get(key) > 1) notes.push(`${key} is given ${count.get(key)} times; the last is used`);
     const value = readValue(key, text, notes);
-    if (value !== undefined) options[key] = value;
+    if (value === undefined) continue;
+    options[key] = value;
+    if (NUMBER_KEYS.includes(key)) texts[key] = text.trim();
   }
-  return { options, notes };
+  return { options: { ...options, [TYPED_TEXTS]: texts }, notes };
 }
 
 // The notes as one sentence; a link with hundreds of bad parts gets the first few.
@@ -99,7 +99,7 @@ export function queryFor(state, view) {
   const { preset, changes } = describeCase(state);
   const pairs = [];
   if (preset) pairs.push(['preset', [presetSlug(preset)]]);
-  for (const [key, value] of changes) pairs.push([key, [String(value)]]);
+  for (const [key, value] of changes) pairs.push([key, [state.typed[key] ?? String(value)]]);
   for (const key of FLAG_KEYS) if (state[key]) pairs.push([key, ['1']]);
   if (view.embed) pairs.push(['embed', ['1']]);
   for (const name of Object.keys(LISTS)) {

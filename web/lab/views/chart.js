@@ -45,14 +45,20 @@ const requestLine = {
 
 const toPoints = (xs, ys) => Array.from(xs, (x, i) => ({ x, y: ys[i] }));
 
+// A certified band end beyond the doubles is an infinity; it is drawn at the
+// edge of the plot, and keeps its value for the tooltip.
+const toEdgePoints = (xs, ys, { min, max }) => Array.from(xs, (x, i) => (Number.isFinite(ys[i])
+  ? { x, y: ys[i] } : { x, y: ys[i] > 0 ? max : min, value: ys[i] }));
+const valueOf = (point) => point.value ?? point.y;
+
 // A tooltip prints a band end as the data table does, by the rounding of the
 // result the chart shows (format.js): certified, the point's two ends rounded
 // outward. The lines are values, to the nearest.
 const roundings = new WeakMap();
 const BAND_END = {
-  a_min: (sets, index) => [sets[BAND_MIN].data[index].y, sets[BAND_MAX].data[index].y, 0],
-  a_max: (sets, index) => [sets[BAND_MIN].data[index].y, sets[BAND_MAX].data[index].y, 1],
-  'band end': (sets, index) => [sets[MARKER].data[0].y, sets[MARKER].data[1].y, index],
+  a_min: (sets, index) => [valueOf(sets[BAND_MIN].data[index]), valueOf(sets[BAND_MAX].data[index]), 0],
+  a_max: (sets, index) => [valueOf(sets[BAND_MIN].data[index]), valueOf(sets[BAND_MAX].data[index]), 1],
+  'band end': (sets, index) => [valueOf(sets[MARKER].data[0]), valueOf(sets[MARKER].data[1]), index],
 };
 function pointText({ chart, dataset, dataIndex, parsed }) {
   const end = BAND_END[dataset.label]?.(chart.data.datasets, dataIndex);
@@ -62,12 +68,14 @@ function pointText({ chart, dataset, dataIndex, parsed }) {
 }
 
 // Limits rounded out to a tick step, so small changes to the inputs do not
-// make the axis jitter; the band and both lines always fit.
+// make the axis jitter; the band and both lines always fit, but for the
+// infinite ends of a certified band, which reach the edge.
 function niceLimits(arrays) {
   let lo = Infinity;
   let hi = -Infinity;
   for (const values of arrays) {
     for (const value of values) {
+      if (!Number.isFinite(value)) continue;
       lo = Math.min(lo, value);
       hi = Math.max(hi, value);
     }
@@ -217,15 +225,15 @@ export function plot(chart, result, state) {
   for (const set of sets) set.data = [];
   chart.options.plugins.requestLine.x = null;
   if (sweep) {
-    sets[BAND_MIN].data = toPoints(sweep.aDes, sweep.lo);
-    sets[BAND_MAX].data = toPoints(sweep.aDes, sweep.hi);
+    const limits = niceLimits([sweep.lo, sweep.hi, sweep.nominal, sweep.selected ?? []]);
+    sets[BAND_MIN].data = toEdgePoints(sweep.aDes, sweep.lo, limits);
+    sets[BAND_MAX].data = toEdgePoints(sweep.aDes, sweep.hi, limits);
     sets[NOMINAL].data = toPoints(sweep.aDes, sweep.nominal);
     if (sweep.selected) sets[SELECTED].data = toPoints(sweep.aDes, sweep.selected);
-    const [lo, hi] = bounds.acceleration;
-    sets[MARKER].data = [{ x: state.aDes, y: lo }, { x: state.aDes, y: hi }];
+    sets[MARKER].data = toEdgePoints([state.aDes, state.aDes], bounds.acceleration, limits);
     chart.options.plugins.requestLine.x = state.aDes;
     Object.assign(chart.options.scales.x, { min: sweep.aDes[0], max: sweep.aDes.at(-1) });
-    Object.assign(chart.options.scales.y, niceLimits([sweep.lo, sweep.hi, sweep.nominal, sweep.selected ?? []]));
+    Object.assign(chart.options.scales.y, limits);
   }
   chart.update('none');
 }

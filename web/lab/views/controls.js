@@ -57,8 +57,9 @@ function buildControl(key, idFor, onInput) {
   box.setAttribute('aria-labelledby', ids.label);
   box.setAttribute('aria-describedby', ids.message);
   // valueAsNumber is NaN for an empty or half-typed box; the state keeps
-  // it, so the band disappears instead of showing the previous value.
-  box.addEventListener('input', () => onInput(key, box.valueAsNumber));
+  // it, so the band disappears instead of showing the previous value. The
+  // text goes too: certified mode reads a number as typed.
+  box.addEventListener('input', () => onInput(key, box.valueAsNumber, box.value));
 
   const control = { key, spec, root, slider: null, box, message, inputs: [box], value: NaN };
   if (spec.slider === false) {
@@ -98,8 +99,12 @@ function syncControl(control, state) {
   control.value = value;
   const { slider, box, spec } = control;
   // Rewriting the box while its text already means this value would move the
-  // caret and eat a trailing "0" the student is typing.
-  if (!Object.is(box.valueAsNumber, value)) box.value = Number.isNaN(value) ? '' : String(value);
+  // caret and eat a trailing "0" the student is typing. A text the number was
+  // typed as (from a link) is shown as typed.
+  const typed = state.typed[control.key];
+  if (!Object.is(box.valueAsNumber, value) || (typed !== undefined && box.value !== typed)) {
+    box.value = typed ?? (Number.isNaN(value) ? '' : String(value));
+  }
   if (!slider) return;
   if (spec.rangeKeys) {
     const [min, max] = spec.rangeKeys.map((key) => state[key]);

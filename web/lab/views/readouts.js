@@ -6,7 +6,7 @@
 // digits they show once, with a certified mark that gives the enclosure on
 // hover and focus; otherwise the enclosure itself, rounded outward. A note
 // says what that means.
-import { UNIT_TEXT } from '../state/quantities.js';
+import { QUANTITIES, UNIT_TEXT } from '../state/quantities.js';
 import { quantityText, rangeText, valueText, withUnit } from './format.js';
 import { showNote } from './note.js';
 
@@ -17,9 +17,27 @@ const CERTIFIED_NOTE = 'Certified: a value marked ✓ is the exact value for the
 const WIDER_NOTE = 'Here some ends are wider than the nearest doubles, as an input or a result is extremely large or '
   + 'small; they still contain the exact value.';
 
-function certifiedNote({ certified, bounds }) {
+// "a_des", "r_J", "Ĵ": a quantity's symbol in plain text.
+const symbolText = (key) => QUANTITIES[key].symbol.filter(Boolean).join('_');
+
+// The entries whose typed text is another number than the double the lab
+// holds for it (typed-numbers.js), named so the student sees which numbers
+// the certified values are for.
+function asTypedNote(asTyped) {
+  if (asTyped.length === 0) return '';
+  const entries = asTyped.map(({ key, text, value }) => `${symbolText(key)} = ${text} (as a double, ${value})`);
+  return `Read exactly as typed: ${entries.join(', ')}.`;
+}
+
+// A certified end whose exact value is beyond the doubles is an infinity, drawn at the plot's edge (chart.js).
+const BEYOND_NOTE = 'Where the band meets the top or bottom of the plot, its exact end is beyond the largest double '
+  + '(about 1.8e308), so its certified end is infinite.';
+const reachesInfinity = (sweep) => Boolean(sweep) && [sweep.lo, sweep.hi].some((ends) => ends.some((x) => !Number.isFinite(x)));
+
+function certifiedNote({ certified, bounds, sweep, asTyped = [] }) {
   if (!certified) return '';
-  return bounds && !bounds.tightest ? `${CERTIFIED_NOTE} ${WIDER_NOTE}` : CERTIFIED_NOTE;
+  return [CERTIFIED_NOTE, bounds && !bounds.tightest ? WIDER_NOTE : '', reachesInfinity(sweep) ? BEYOND_NOTE : '',
+    asTypedNote(asTyped)].filter(Boolean).join(' ');
 }
 
 const UNAVAILABLE = '—';
