@@ -3,10 +3,15 @@
 // ask for port 0 to get a free one. It binds to 127.0.0.1 only, answers GET
 // and HEAD, and serves only the files inside its folder: no "..", no encoded
 // separators, no dotfiles, no symbolic link leading out.
-import { createReadStream } from 'node:fs';
-import { realpath, stat } from 'node:fs/promises';
+//
+// It holds up against clients that misbehave: a download the client
+// abandons closes its file at once, a client that is slow to send its
+// request or goes quiet is cut off by the timeouts, and running out of file
+// descriptors answers 503 instead of ending the process.
+import { open, realpath, stat } from 'node:fs/promises';
 import { createServer } from 'node:http';
 import { extname, join, resolve, sep } from 'node:path';
+import { pipeline } from 'node:stream';
 import { fileURLToPath } from 'node:url';
 
 export const SITE_DIR = fileURLToPath(new URL('../build/site', import.meta.url));
@@ -45,17 +50,20 @@ const SECURITY_HEADERS = {
   'X-Content-Type-Options': 'nosniff',
 };
 
-function send(response, status, text) {
-  response.writeHead(status, { 'Content-Type': 'text/plain; charset=utf-8', ...SECURITY_HEADERS });
+function send(response, status, text, headers = {}) {
+  response.writeHead(status, { 'Content-Type': 'text/plain; charset=utf-8', ...SECURITY_HEADERS, ...headers });
   response.end(`${text}\n`);
 }
 
 // The file a request names inside root, or null when it names anything
-// outside it (.., an encoded slash, a NUL byte) or a dotfile.
+// outside it (.., an encoded slash or backslash, a NUL byte) or a dotfile.
 function fileFor(root, url) {
   let path;
   try {
-    path = decodeURIComponent(new URL(url, 'http://localhost').pathname);
+    const { pathname } = new URL(url, 'http://localhost');
+    // Decoded, %2f would be a separator the request hid from the check below.
+    if (/%2f|%5c/i.test(pathname)) return null;
+    path = decodeURIComponent(pathname);
   } catch {
     return null;
   }
@@ -65,53 +73,95 @@ function fileFor(root, url) {
   return file.startsWith(root + sep) ? file : null;
 }
 
-// Where the file really is must be inside root too: a link out is refused.
-async function servable(root, file) {
+// The open file a path names, or null for none (or a folder). Where the file
+// really is must be inside root too: a link out is refused.
+async function openInside(root, file) {
   const real = await realpath(file).catch(() => null);
   if (!real?.startsWith(root + sep)) return null;
-  const info = await stat(real);
-  return info.isFile() ? { file: real, info } : null;
+  const handle = await open(real, 'r');
+  const info = await handle.stat().catch(async (error) => {
+    await handle.close();
+    throw error;
+  });
+  if (info.isFile()) return { handle, info };
+  await handle.close();
+  return null;
 }
+
+const OUT_OF_DESCRIPTORS = new Set(['EMFILE', 'ENFILE']);
 
 async function handle(root, request, response) {
   if (request.method !== 'GET' && request.method !== 'HEAD') {
-    send(response, 405, 'method not allowed');
+    send(response, 405, 'method not allowed', { Allow: 'GET, HEAD' });
     return;
   }
-  const file = fileFor(root, request.url);
-  if (!file) {
+  const path = fileFor(root, request.url);
+  if (!path) {
     send(response, 403, 'forbidden');
     return;
   }
-  const found = await servable(root, file);
+  let found;
+  try {
+    found = await openInside(root, path);
+  } catch (error) {
+    // Too many open files passes: the client may try again shortly.
+    if (OUT_OF_DESCRIPTORS.has(error.code)) send(response, 503, 'busy, try again', { 'Retry-After': '1' });
+    else send(response, 500, 'internal error');
+    return;
+  }
   if (!found) {
     send(response, 404, 'not found');
     return;
   }
-  const { info } = found;
+  const { handle: file, info } = found;
   response.writeHead(200, {
-    'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream',
+    'Content-Type': TYPES[extname(path)] ?? 'application/octet-stream',
     'Content-Length': info.size,
     'Cache-Control': 'no-cache',
     ...SECURITY_HEADERS,
   });
-  if (request.method === 'HEAD') response.end();
-  else createReadStream(found.file).pipe(response);
+  if (request.method === 'HEAD') {
+    response.end();
+    await file.close();
+    return;
+  }
+  // pipeline destroys the file's stream, and so closes it, however the
+  // response ends: finished, failed, or abandoned by the client. A read
+  // error after the headers can only cut the response short.
+  pipeline(file.createReadStream(), response, () => {});
 }
 
+// How long a client may take, in milliseconds: to send its request's
+// headers and the whole request, to stay connected between requests, and to
+// leave a connection quiet (a download it does not read included).
+export const DEFAULT_TIMEOUTS = Object.freeze({ headers: 10_000, request: 30_000, keepAlive: 5_000, idle: 30_000 });
+
 // Resolves once listening, with the URL and a close() that stops the server.
-export async function startServer({ port = 8080, host = '127.0.0.1', root = SITE_DIR } = {}) {
+export async function startServer({ port = 8080, host = '127.0.0.1', root = SITE_DIR, timeouts = {} } = {}) {
+  const { headers, request, keepAlive, idle } = { ...DEFAULT_TIMEOUTS, ...timeouts };
   // The real path, so that files are compared with what realpath gives them.
   const base = await realpath(resolve(root));
-  const server = createServer((request, response) => {
-    handle(base, request, response).catch((error) => {
+  const server = createServer({
+    headersTimeout: headers,
+    requestTimeout: request,
+    keepAliveTimeout: keepAlive,
+    // How often the first two are checked.
+    connectionsCheckingInterval: Math.max(10, Math.min(headers, request) / 4),
+  }, (incoming, response) => {
+    handle(base, incoming, response).catch(() => {
       if (!response.headersSent) send(response, 500, 'internal error');
-      else response.destroy(error);
+      else response.destroy();
     });
   });
+  // Without a 'timeout' listener a quiet socket is destroyed.
+  server.setTimeout(idle);
   return new Promise((resolveStart, rejectStart) => {
     server.once('error', rejectStart);
     server.listen(port, host, () => {
+      server.off('error', rejectStart);
+      // Once listening, a failed accept (out of descriptors) drops that one
+      // connection; it must not end the server.
+      server.on('error', (error) => console.error(`serve: ${error.message}`));
       const { port: actual } = server.address();
       resolveStart({
         server,
@@ -120,6 +170,19 @@ export async function startServer({ port = 8080, host = '127.0.0.1', root = SITE
       });
     });
   });
+}
+
+// SERVE_TIMEOUT_MS, if set, sets every timeout to that many milliseconds
+// (keep-alive to at most the default), for tests and for trying it out.
+function timeoutsFromEnvironment() {
+  const text = process.env.SERVE_TIMEOUT_MS;
+  if (text === undefined) return {};
+  const ms = Number(text);
+  if (!Number.isInteger(ms) || ms < 1) {
+    console.error(`serve: SERVE_TIMEOUT_MS must be a positive integer, got "${text}"`);
+    process.exit(1);
+  }
+  return { headers: ms, request: ms, keepAlive: Math.min(ms, DEFAULT_TIMEOUTS.keepAlive), idle: ms };
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
@@ -133,7 +196,7 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
     console.error(`serve: PORT must be an integer in [0, 65535], got "${process.env.PORT}"`);
     process.exit(1);
   }
-  const { url } = await startServer({ port }).catch((error) => {
+  const { url } = await startServer({ port, timeouts: timeoutsFromEnvironment() }).catch((error) => {
     console.error(`serve: cannot listen on 127.0.0.1:${port}: ${error.message}`);
     process.exit(1);
   });

@@ -1,6 +1,7 @@
 // The project's static server: the types the browser needs (application/wasm
 // for streaming compilation), the security headers, 404s and no way out of
 // its folder (.., encoded separators, dotfiles, a symbolic link leading out).
+// serve-load.test.mjs runs it against clients that misbehave.
 import assert from 'node:assert/strict';
 import { mkdir, mkdtemp, rm, symlink, writeFile } from 'node:fs/promises';
 import { request } from 'node:http';
@@ -44,7 +45,10 @@ test('answers GET and HEAD only, and refuses an oversized request', async () => 
   const head = await get('/', { method: 'HEAD' });
   assert.equal(head.status, 200);
   assert.equal(head.body, '');
-  for (const method of ['POST', 'PUT', 'DELETE', 'OPTIONS']) assert.equal((await get('/', { method })).status, 405, method);
+  for (const method of ['POST', 'PUT', 'DELETE', 'OPTIONS']) {
+    const { status, headers } = await get('/', { method });
+    assert.deepEqual([status, headers.allow], [405, 'GET, HEAD'], method);
+  }
   assert.equal((await get(`/?q=${'x'.repeat(20_000)}`)).status, 431);
 });
 
@@ -69,6 +73,14 @@ test('never serves a file outside build/site', async () => {
     const response = await get(path);
     assert.ok([403, 404].includes(response.status), `${path}: ${response.status}`);
     assert.ok(!response.body.includes('"name"'), path);
+  }
+});
+
+test('refuses an encoded separator anywhere, rather than decode it into a path', async () => {
+  for (const path of ['/%2f', '/%2F', '/%5c', '/%2findex.html', '/lab.js%2f', '/%2f%2f', '/.%2f']) {
+    const response = await get(path);
+    assert.equal(response.status, 403, path);
+    assert.ok(!response.body.includes('<html'), path);
   }
 });
 
