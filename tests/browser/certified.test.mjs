@@ -9,6 +9,7 @@
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
+import { encloses, exactDecimal } from '../node/exact-reference.mjs';
 import {
   SCREENSHOTS, UNITS, assertBandPainted, bandPixels, certifiedBounds, core, datasets, exactBounds, fixtures, openEmbed,
   openLab, readouts, startHost, startLab,
@@ -354,4 +355,97 @@ test('embedded: the switch shows when controls= names it, and fits a 320 px fram
     await p.close();
   }
   await host.close();
+});
+
+// The exact nominal model at v = 0 makes a = a_des, so the certified range at
+// the request must contain the typed a_des itself.
+const TINY = '?certified=1&preset=exact-nominal-model&v=0';
+const exactlyNominal = { ...defaults, rJ: 0, rB: 0, dMax: 0, v: 0 };
+const certifiedFor = (aDes) => core.bounds({ ...Object.fromEntries(Object.entries(exactlyNominal)
+  .map(([key, value]) => [key, String(value)])), aDes, certified: true });
+const readoutRange = async (page) => (await readouts(page)).acceleration.value.split(',').map(Number);
+
+test('a tiny entry is certified as typed, from the link and from the box, and the note says so', async () => {
+  for (const typed of ['1.23456789e-320', '1e-400', '-2.5000000000000001e-310']) {
+    const page = await openLab(lab, `${TINY}&aDes=${typed}`);
+    const range = await readoutRange(page);
+    assert.ok(encloses(range, exactDecimal(typed)), `${typed}: [${range}]`);
+    assert.deepEqual(range, certifiedFor(typed).acceleration);
+    assert.equal(await page.inputValue('#lab-aDes-box'), typed);
+    assert.match(await noteText(page), new RegExp(`Read exactly as typed: a_des = ${typed} \\(as a double, ${Number(typed)}\\)`));
+    // The link keeps the text, so that it reopens the same certified case.
+    await page.fill('#lab-sJ-box', '0.25');
+    await page.waitForURL((url) => url.search.includes(`aDes=${typed}`) && url.search.includes('sJ=0.25'), { timeout: 2000 });
+    assert.deepEqual(page.problems, []);
+    await page.close();
+  }
+  // Typed into the box; the shortest text of its double would miss it.
+  const page = await openLab(lab, TINY);
+  await page.fill('#lab-aDes-box', '1.23456789e-320');
+  const range = await readoutRange(page);
+  assert.ok(encloses(range, exactDecimal('1.23456789e-320')), `[${range}]`);
+  assert.ok(!encloses(certifiedFor(String(1.23456789e-320)).acceleration, exactDecimal('1.23456789e-320')));
+  // A typed "0.50" says no more than 0.5: the note names no entry.
+  await page.fill('#lab-aDes-box', '0.50');
+  assert.deepEqual(await readoutRange(page), certifiedFor('0.5').acceleration);
+  assert.doesNotMatch(await noteText(page), /Read exactly as typed/);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('a nonzero entry that would round to 0 is refused where the lab holds it as a double', async () => {
+  const page = await openLab(lab, TINY);
+  await switchOf(page).uncheck();
+  await page.fill('#lab-aDes-box', '1e-400');
+  assert.equal(await page.textContent('#lab-aDes-message'), '1e-400 rounds to 0, the nearest number the lab holds; Certified reads it as typed.');
+  assert.equal(await page.getAttribute('#lab-aDes-box', 'aria-invalid'), 'true');
+  assert.equal((await datasets(page)).a_max.length, 0);
+  await switchOf(page).check();
+  assert.equal(await page.textContent('#lab-aDes-message'), '');
+  assert.ok(encloses(await readoutRange(page), exactDecimal('1e-400')));
+  // The selected model's position stays a double in certified mode too.
+  await page.fill('#lab-sJ-box', '-1e-400');
+  assert.equal(await page.textContent('#lab-sJ-message'), '-1e-400 rounds to 0, the nearest number the lab holds.');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('an error the JS API refuses itself is placed by its keys: a decimal too long to read', async () => {
+  const page = await openLab(lab, '?certified=1');
+  const long = `0.${'1'.repeat(10_000)}`;
+  const message = 'aDes must be a decimal of at most 10000 characters, got 10002';
+  assert.throws(() => certifiedFor(long), (error) => error.message === message && error.keys.join() === 'aDes');
+  await page.fill('#lab-aDes-box', long);
+  assert.equal(await page.textContent('#lab-aDes-message'), message);
+  assert.equal(await page.getAttribute('#lab-aDes-box', 'aria-invalid'), 'true');
+  assert.equal(await page.textContent('[data-part="global-error"]'), '');
+  await page.fill('#lab-aDes-box', '1');
+  assert.equal(await page.textContent('#lab-aDes-message'), '');
+  await assertCertifiedReadouts(page, defaults, 'fixed');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('a band beyond the doubles is drawn to the plot\'s edge, certified, and the note says why', async () => {
+  const query = '?rJ=0.9999999999999998&aFrom=-1e300&aTo=1e300&certified=1';
+  const page = await openLab(lab, query);
+  const params = { ...defaults, rJ: 0.9999999999999998 };
+  const texts = Object.fromEntries(Object.entries(params).map(([key, value]) => [key, String(value)]));
+  const model = core.selectedModel(params, fixtures.positions.interior);
+  const sweep = core.sweep({ ...texts, certified: true }, { from: -1e300, to: 1e300, points: 201, model });
+  assert.equal(sweep.lo[0], -Infinity);
+  assert.equal(sweep.hi.at(-1), Infinity);
+  const { min, max } = await page.evaluate(() => window.accelLab.chart.scales.y);
+  const drawn = (ends) => Array.from(sweep.aDes, (x, i) => [x, ends[i] === Infinity ? max : ends[i] === -Infinity ? min : ends[i]]);
+  const sets = await datasets(page);
+  assert.deepEqual(sets.a_min, drawn(sweep.lo));
+  assert.deepEqual(sets.a_max, drawn(sweep.hi));
+  assert.ok(Number.isFinite(min) && Number.isFinite(max) && min < -1e299 && max > 1e299, `${min} ${max}`);
+  assert.match(await noteText(page), /meets the top or bottom of the plot, its exact end is beyond the largest double/);
+  assert.equal(await page.textContent('[data-part="global-error"]'), '');
+  // Plain, the band cannot be drawn there.
+  await switchOf(page).uncheck();
+  assert.equal((await datasets(page)).a_max.length, 0);
+  assert.deepEqual(page.problems, []);
+  await page.close();
 });
