@@ -13,12 +13,12 @@
 import { AccelInputError } from './input-error.mjs';
 
 // The largest inputs the core takes, refused before they are copied into its
-// memory. A trajectory of 10^7 samples takes 48 bytes a sample (two inputs,
-// four outputs), 0.5 GB; the costliest call, a certified sweep of the core's
-// largest 10^7 points, about 0.8 GB; both fit the 2 GB maximum of
-// web/bindings/CMakeLists.txt. A decimal of 10^4 characters is longer than
-// the exact expansion of any double (at most 1,100 characters in fixed
-// notation), and each one is copied into that memory to be read.
+// memory. A trajectory takes 48 bytes a sample (two inputs, four outputs), so
+// 10^7 samples take 0.5 GB, the most of any call (a sweep of the core's
+// largest 10^7 points takes 0.4 GB, plain or certified): it fits the 2 GB
+// maximum of web/bindings/CMakeLists.txt with room to spare. A decimal of 10^4
+// characters is longer than the exact expansion of any double (at most 1,100
+// characters in fixed notation), and each is copied into that memory to be read.
 export const LIMITS = Object.freeze({ samples: 10_000_000, decimalCharacters: 10_000 });
 
 const typeName = (value) => (value === null ? 'null' : typeof value);

@@ -18,8 +18,8 @@ target_link_options(accel_core_wasm PRIVATE
   # The page runs under a strict Content-Security-Policy: no eval, no new Function.
   -sDYNAMIC_EXECUTION=0
   -sALLOW_MEMORY_GROWTH
-  # The largest call web/api/read-arguments.mjs lets through (a certified
-  # sweep of 10^7 points, about 0.8 GB) fits this with room to spare, so no
-  # allocation fails and aborts the module.
+  # The largest call web/api/read-arguments.mjs lets through (a trajectory of
+  # 10^7 samples, 0.5 GB) fits this with room to spare, so no allocation fails
+  # and aborts the module.
   -sMAXIMUM_MEMORY=2GB
   -sFILESYSTEM=0)
