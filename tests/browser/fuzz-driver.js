@@ -5,9 +5,10 @@
 // the certified switch and the toggles. After each step the page must show
 // what a second, independent core (not the lab's, nor its evaluate code) gives
 // for the page's state, or the error that core reports: in certified mode the
-// certified bounds and band for the parameters as decimal text, printed by
-// that core's formatter (an exact value's digits where certain, marked, else
-// the enclosure rounded outward).
+// certified bounds and band for the parameters as decimal text (the text last
+// typed into a box, where it is still the number's source), printed by that
+// core's formatter (an exact value's digits where certain, marked, else the
+// enclosure rounded outward).
 import { AccelInputError, loadCore } from './api.js';
 
 const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
@@ -39,11 +40,19 @@ const six = (x) => {
 };
 const pick = (object, keys) => Object.fromEntries(keys.map((key) => [key, object[key]]));
 
-// What the page must show for state, from the independent core. Certified,
-// each parameter goes as its shortest decimal text; the selected model stays plain.
-function expected(core, state) {
+// A typed text naming a nonzero number whose double is 0.
+const zeroedText = (text) => Number(text) === 0 && /^[^eE]*[1-9]/.test(text);
+
+// What the page must show for state, from the independent core; typed: the
+// texts typed into the boxes since their numbers last came from elsewhere.
+// Certified, each parameter goes as its typed text or else its shortest
+// decimal text; the selected model stays plain. A typed nonzero number that
+// reads as 0 is refused wherever the page holds it as a double.
+function expected(core, state, typed) {
   const nan = NUMBER_KEYS.filter((key) => !Number.isFinite(state[key]));
-  if (nan.length) return { nan, errors: [] };
+  const zeroed = NUMBER_KEYS.filter((key) => typed[key] !== undefined && zeroedText(typed[key])
+    && !(state.certified && PARAMETER_KEYS.includes(key)));
+  if (nan.length || zeroed.length) return { nan, zeroed, errors: [] };
   const errors = [];
   const attempt = (call) => {
     try {
@@ -56,14 +65,14 @@ function expected(core, state) {
   };
   const params = pick(state, PARAMETER_KEYS);
   const asked = state.certified
-    ? { ...Object.fromEntries(PARAMETER_KEYS.map((key) => [key, String(state[key])])), certified: true } : params;
+    ? { ...Object.fromEntries(PARAMETER_KEYS.map((key) => [key, typed[key] ?? String(state[key])])), certified: true } : params;
   const bounds = attempt(() => core.bounds(asked));
-  if (!bounds) return { nan, errors };
+  if (!bounds) return { nan, zeroed, errors };
   const model = attempt(() => core.selectedModel(params, pick(state, POSITION_KEYS)));
   const actual = model && attempt(() => core.actual(params, model));
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
   const sweep = attempt(() => core.sweep(asked, model ? { ...range, model } : range));
-  return { nan, errors, bounds, model, actual, sweep };
+  return { nan, zeroed, errors, bounds, model, actual, sweep };
 }
 
 // How a value prints: plain to the nearest; certified by the core's
@@ -146,8 +155,13 @@ function differences(root, lab, state, want, core) {
   for (const key of want.nan) {
     if (root.querySelector(`#lab-${key}-message`).textContent !== 'Enter a number.') found.push(`no "Enter a number." beside ${key}`);
   }
+  for (const key of want.zeroed) {
+    if (!/rounds to 0/.test(root.querySelector(`#lab-${key}-message`).textContent)) found.push(`no "rounds to 0" beside ${key}`);
+  }
   for (const message of want.errors) if (!messages.includes(message)) found.push(`the core's message is not shown: ${message}`);
-  if (!want.nan.length && !want.errors.length && messages.trim()) found.push(`a message with no error: ${messages.trim()}`);
+  if (!want.nan.length && !want.zeroed.length && !want.errors.length && messages.trim()) {
+    found.push(`a message with no error: ${messages.trim()}`);
+  }
   // The plot: the core's sweep, or nothing.
   const sets = Object.fromEntries(lab.chart.data.datasets.map((set) => [set.label, set.data]));
   const { sweep } = want;
@@ -187,6 +201,9 @@ export async function createFuzzer(seed, wasmUrl) {
   addEventListener('unhandledrejection', (event) => errors.push(String(event.reason)));
 
   const dispatch = (element, type) => element.dispatchEvent(new Event(type, { bubbles: true }));
+  // The text each box was last typed with, dropped when its number comes from elsewhere.
+  const typed = {};
+  const forget = (keys) => keys.forEach((key) => delete typed[key]);
   const plausible = (key) => {
     const slider = el(`#lab-${key}-slider`);
     const [min, max] = slider ? [Number(slider.min), Number(slider.max)] : [-5, 5];
@@ -203,6 +220,7 @@ export async function createFuzzer(seed, wasmUrl) {
       const before = lab.getState()[key];
       const init = { key: choose(KEYS), shiftKey: next() < 0.3, bubbles: true, cancelable: true };
       slider.dispatchEvent(new KeyboardEvent('keydown', init));
+      forget([key]);
       const after = lab.getState()[key];
       const [min, max] = [Number(slider.min), Number(slider.max)];
       const up = ['ArrowRight', 'ArrowUp', 'PageUp'].includes(init.key);
@@ -218,6 +236,7 @@ export async function createFuzzer(seed, wasmUrl) {
       const raw = slider.valueAsNumber;
       dispatch(slider, 'input');
       dispatch(slider, 'change');
+      forget([key]);
       const after = lab.getState()[key];
       return [`drag the ${key} slider to ${raw} (→ ${after})`, after >= min && after <= max];
     }],
@@ -228,6 +247,8 @@ export async function createFuzzer(seed, wasmUrl) {
       const box = el(`#lab-${key}-box`);
       box.value = text;
       const value = box.valueAsNumber;
+      if (box.value === '') forget([key]);
+      else typed[key] = box.value;
       dispatch(box, 'input');
       dispatch(box, 'change');
       return [`type "${text.length > 40 ? `${text.slice(0, 40)}…` : text}" into ${key}`, Object.is(lab.getState()[key], value)];
@@ -235,15 +256,18 @@ export async function createFuzzer(seed, wasmUrl) {
     [12, () => {
       const button = choose([...root.querySelectorAll('[data-preset]')]);
       button.click();
+      forget(PARAMETER_KEYS);
       return [`click preset ${button.dataset.preset}`, button.getAttribute('aria-pressed') === 'true'];
     }],
     [8, () => {
       const radio = choose([...root.querySelectorAll('input[type="radio"]')]);
       radio.click();
+      forget(POSITION_KEYS);
       return [`pick position ${radio.value}`, radio.checked];
     }],
     [3, () => {
       el('[data-part="reset"]').click();
+      forget(NUMBER_KEYS);
       return ['reset', lab.getState().jHat === 1 && lab.getState().aTo === 2];
     }],
     [5, () => {
@@ -275,7 +299,7 @@ export async function createFuzzer(seed, wasmUrl) {
         count += 1;
         const [did, ok] = draw()();
         const state = lab.getState();
-        const want = expected(core, state);
+        const want = expected(core, state, typed);
         seen[want.sweep ? 'band' : want.bounds ? 'readouts' : 'none'] += 1;
         if (state.certified) seen.certified += 1;
         const found = ok ? differences(root, lab, state, want, core) : [`the step left the state wrong: ${JSON.stringify(state)}`];
