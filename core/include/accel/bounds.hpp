@@ -149,6 +149,13 @@ struct SweepRange {
   int points;
 };
 
+// A sweep has from 2 to kMaxSweepPoints evenly spaced points.
+inline constexpr int kMaxSweepPoints = 10'000'000;
+// A count given as a double (a JS number) as the int a SweepRange holds: the
+// same rules as sweep_band's, and "must be an integer" for a fraction, NaN or
+// an infinity.
+Result<int> sweep_points(double points);
+
 // The band over requested accelerations at a fixed velocity. Besides the
 // evenly spaced points it holds the requests where N_min or N_max is zero:
 // a_min and a_max are piecewise linear with kinks only there, so straight
@@ -163,5 +170,13 @@ struct Band {
 
 Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
                         const std::optional<JointModel>& selected = std::nullopt);
+
+// What a band holds besides its ends, which certified_sweep_band shares: the
+// requests, the nominal line and the selected model's line, after the checks
+// of v, the range and the model, and of the selected line (a value, which
+// must be a finite double to be drawn). a_min and a_max are left empty.
+std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
+                                     const SweepRange& range,
+                                     const std::optional<JointModel>& selected, Band& band);
 
 }  // namespace accel
