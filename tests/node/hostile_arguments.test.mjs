@@ -64,18 +64,27 @@ function hostileCalls() {
       }
     });
   }
-  // The samples' arrays themselves: an element getter, a Proxy of the array.
+  // The arrays themselves, of the samples and of an enclosure: an element
+  // getter, a Proxy of the array.
   const element = [1, 2, 3];
   Object.defineProperty(element, 1, { get: thrower });
   for (const v of [element, withThrowingTrap([1, 2, 3], 'get')]) {
     calls.push(['trajectory samples', (core) => core.trajectory(defaults, { v, aDes: [1, 2, 3] })]);
+  }
+  const end = [1, 2];
+  Object.defineProperty(end, 0, { get: thrower });
+  for (const enclosure of [end, withThrowingTrap([1, 2], 'get')]) {
+    calls.push(['formatEnclosure', (core) => core.formatEnclosure(enclosure, 6)]);
   }
   calls.push(['sweep model', (core) => core.sweep(defaults, { ...range, model: withThrowingKey(model, 'd') })]);
   return calls;
 }
 
 // What each entry answers for its valid arguments.
-const answers = (core) => Object.fromEntries(Object.entries(ENTRIES).map(([name, [call, args]]) => [name, call(core, ...args)]));
+const answers = (core) => ({
+  ...Object.fromEntries(Object.entries(ENTRIES).map(([name, [call, args]]) => [name, call(core, ...args)])),
+  formatEnclosure: core.formatEnclosure([0.1, 0.30000000000000004], 6),
+});
 
 test('10^5 throwing arguments through every entry leave no handle, no byte and the same bits', async () => {
   const core = await loadCore();
