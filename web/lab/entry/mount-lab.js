@@ -12,9 +12,10 @@ import { createControls } from '../views/controls.js';
 import { sharedCore } from '../state/core.js';
 import { evaluate } from '../state/evaluate.js';
 import { showNote } from '../views/note.js';
+import { CONTROL_NAMES } from '../state/option-schema.js';
 import { applyState, publicState, readOptions } from '../state/options.js';
 import { createPlotTable } from '../views/plot-table.js';
-import { FLAG_KEYS } from '../state/quantities.js';
+import { QUANTITIES } from '../state/quantities.js';
 import { createReadouts } from '../views/readouts.js';
 import { createState } from '../state/state.js';
 import { createSwitches } from '../views/switches.js';
@@ -38,10 +39,11 @@ function nextId() {
   return id;
 }
 
-// Removes the parts the view does not show, before anything is built in them.
+// Removes the parts the view does not show, before anything is built in
+// them: each control that is not a quantity's is a part of the markup.
 function removeUnshown(root, view) {
   const part = (name) => root.querySelector(`[data-part="${name}"]`);
-  for (const name of ['positions', 'reset', 'actions', ...FLAG_KEYS]) if (!view.controls.includes(name)) part(name).remove();
+  for (const name of CONTROL_NAMES) if (!(name in QUANTITIES) && !view.controls.includes(name)) part(name).remove();
   if (view.presets.length === 0) part('presets-panel').remove();
   if (view.embed) part('lesson').remove();
 }
@@ -62,7 +64,8 @@ function removeEmpty(root, view) {
  * Mounts a lab in element (which must be in the document) and resolves, once
  * the core is loaded and the lab has drawn, to its handle. options: the
  * state (jHat, ..., certified, preset), the view (embed, controls, presets),
- * id (the prefix of its ids) and linkBase (where its links point).
+ * id (the prefix of its ids) and linkBase (where its links point); the
+ * option schema (option-schema.js) lists them all.
  */
 export async function mountLab(element, options = {}) {
   if (!(element instanceof Element) || !element.isConnected) {

@@ -1,25 +1,12 @@
-// The lab's options, one set for mountLab and for the URL: the state to open
-// on (the numbers, the switches, a preset to start from) and the view (compact
-// embed mode, which controls and which presets show). A wrong option is a
-// TypeError here, as a wrong parameter is in the JS API; url.js turns a link's
-// text into these values and notes what it cannot use instead.
-import { FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
-import { PRESETS, findPreset, matchingPreset, presetParameters, presetSlug } from './presets.js';
+// The lab's options as values, for mountLab and the handle: each is checked
+// by its type in the option schema (option-schema.js). A wrong option is a
+// TypeError here, as a wrong parameter is in the JS API; url.js turns a
+// link's text into these values and notes what it cannot use instead.
+import { DEFAULT_VIEW, optionIn, optionsOfRole } from './option-schema.js';
+import { findPreset, matchingPreset, presetParameters, presetSlug } from './presets.js';
+import { INITIAL_STATE } from './quantities.js';
 
-// controls= names each quantity's control, each switch (certified), the
-// named positions of the selected model, the reset button and the actions
-// (copy link, downloads).
-const CONTROL_NAMES = [...NUMBER_KEYS, ...FLAG_KEYS, 'positions', 'reset', 'actions'];
-// The view's lists: each a subset of these names, 'all' or 'none'.
-export const LISTS = { controls: CONTROL_NAMES, presets: PRESETS.map(presetSlug) };
-export const DEFAULT_VIEW = Object.freeze({ embed: false, ...LISTS });
-
-const STATE_OPTIONS = [...NUMBER_KEYS, ...FLAG_KEYS, 'preset'];
-const VIEW_OPTIONS = ['embed', ...Object.keys(LISTS)];
-// A link holds the state and the view; id and linkBase belong to the page.
-export const LINK_KEYS = [...STATE_OPTIONS, ...VIEW_OPTIONS];
 // id prefixes every id inside the lab, so it must be a valid start of one.
-const MOUNT_OPTIONS = ['id', 'linkBase'];
 const ID_PATTERN = /^[A-Za-z][\w-]{0,39}$/;
 
 const fail = (message) => { throw new TypeError(message); };
@@ -37,36 +24,48 @@ function checkObject(value, what) {
 
 // In the lab's order, whatever order it was given in, so one view always
 // writes one link.
-function listOption(name, value) {
-  const names = LISTS[name];
-  if (value === 'all') return names;
-  if (value === 'none') return [];
+function listValue({ name, values }, value) {
+  if (value === 'all') return values;
+  if (value === 'none') return Object.freeze([]);
   if (!Array.isArray(value)) fail(`${name} must be 'all', 'none' or an array of names, got ${describe(value)}`);
-  const unknown = value.find((item) => !names.includes(item));
+  const unknown = value.find((item) => !values.includes(item));
   if (unknown !== undefined) fail(`unknown ${name} name ${String(unknown)}`);
-  return names.filter((item) => value.includes(item));
+  return Object.freeze(values.filter((item) => value.includes(item)));
 }
 
-function checkStateValue(key, value) {
-  if (NUMBER_KEYS.includes(key) && typeof value !== 'number') fail(`${key} must be a number, got ${describe(value)}`);
-  if (FLAG_KEYS.includes(key) && typeof value !== 'boolean') fail(`${key} must be a boolean, got ${describe(value)}`);
-  // null is what getState() reports when no preset matches.
-  if (key === 'preset' && value !== null && !(typeof value === 'string' && findPreset(value))) {
-    fail(`unknown preset ${String(value)}`);
-  }
-}
+// Each type's check: the value as the lab holds it, or a TypeError.
+const CHECKS = {
+  number: ({ name }, value) => (typeof value === 'number' ? value : fail(`${name} must be a number, got ${describe(value)}`)),
+  boolean: ({ name }, value) => (typeof value === 'boolean' ? value : fail(`${name} must be a boolean, got ${describe(value)}`)),
+  preset: (_option, value) => (value === null || (typeof value === 'string' && findPreset(value)) ? value
+    : fail(`unknown preset ${String(value)}`)),
+  list: listValue,
+  'preset list': listValue,
+  id: ({ name }, value) => (typeof value === 'string' && ID_PATTERN.test(value) ? value
+    : fail(`${name} must be a letter followed by up to 39 letters, digits, _ or -, got ${String(value)}`)),
+  'link base': ({ name }, value) => (typeof value === 'string' || value instanceof URL ? value
+    : fail(`${name} must be a string or a URL, got ${describe(value)}`)),
+};
+
+const checked = (option, value) => CHECKS[option.type](option, value);
+const STATE_NAMES = optionsOfRole('state').map(({ name }) => name);
 
 // The state patch makes of current: a preset's parameters first, then the
-// single values on top, as a link reads. Numbers need not be finite: the lab
-// shows "Enter a number" for NaN, as for an emptied box.
+// single values on top, as a link reads. Numbers need not be finite: the
+// lab shows "Enter a number" for NaN, as for an emptied box.
 export function applyState(current, patch) {
   checkObject(patch, 'the state');
   const entries = defined(patch);
-  const unknown = entries.find(([key]) => !STATE_OPTIONS.includes(key));
+  const unknown = entries.find(([key]) => !STATE_NAMES.includes(key));
   if (unknown) fail(`unknown state key ${unknown[0]}`);
-  entries.forEach(([key, value]) => checkStateValue(key, value));
-  const { preset, ...values } = Object.fromEntries(entries);
+  const { preset, ...values } = Object.fromEntries(entries.map(([key, value]) => [key, checked(optionIn('mount', key), value)]));
   return { ...current, ...(preset ? presetParameters(findPreset(preset)) : {}), ...values };
+}
+
+// The given options of one role, checked.
+function ofRole(given, role) {
+  return Object.fromEntries(optionsOfRole(role).filter(({ name }) => name in given)
+    .map((option) => [option.name, checked(option, given[option.name])]));
 }
 
 // mountLab's options as { state, view, id, linkBase }; id and linkBase are
@@ -74,25 +73,13 @@ export function applyState(current, patch) {
 export function readOptions(options) {
   checkObject(options, 'the options');
   const given = Object.fromEntries(defined(options));
-  const unknown = Object.keys(given).find((key) => ![...STATE_OPTIONS, ...VIEW_OPTIONS, ...MOUNT_OPTIONS].includes(key));
+  const unknown = Object.keys(given).find((key) => !optionIn('mount', key));
   if (unknown !== undefined) fail(`unknown lab option ${unknown}`);
-
-  const statePatch = Object.fromEntries(Object.entries(given).filter(([key]) => STATE_OPTIONS.includes(key)));
-  const view = { ...DEFAULT_VIEW };
-  if ('embed' in given) {
-    if (typeof given.embed !== 'boolean') fail(`embed must be a boolean, got ${describe(given.embed)}`);
-    view.embed = given.embed;
-  }
-  for (const name of Object.keys(LISTS)) if (name in given) view[name] = listOption(name, given[name]);
-
-  const { id, linkBase } = given;
-  if (id !== undefined && !(typeof id === 'string' && ID_PATTERN.test(id))) {
-    fail(`id must be a letter followed by up to 39 letters, digits, _ or -, got ${String(id)}`);
-  }
-  if (linkBase !== undefined && !(typeof linkBase === 'string' || linkBase instanceof URL)) {
-    fail(`linkBase must be a string or a URL, got ${describe(linkBase)}`);
-  }
-  return { state: applyState(INITIAL_STATE, statePatch), view: Object.freeze(view), id, linkBase };
+  const view = Object.freeze({ ...DEFAULT_VIEW, ...ofRole(given, 'view') });
+  const { id, linkBase } = ofRole(given, 'page');
+  const statePatch = Object.fromEntries(optionsOfRole('state').filter(({ name }) => name in given)
+    .map(({ name }) => [name, given[name]]));
+  return { state: applyState(INITIAL_STATE, statePatch), view, id, linkBase };
 }
 
 // What getState() gives: the state and the preset it matches, or null.

@@ -5,11 +5,10 @@
 // A key given twice takes its last value (so a parameter appended to a copied
 // link overrides it), with a note. queryFor writes the options back, naming
 // only what differs from the default example.
-import { DEFAULT_VIEW, LINK_KEYS, LISTS } from './options.js';
+import { optionIn, optionsIn } from './option-schema.js';
 import { describeCase, findPreset, presetSlug } from './presets.js';
-import { FLAG_KEYS, NUMBER_KEYS } from './quantities.js';
+import { sameList } from './state.js';
 
-const SWITCHES = [...FLAG_KEYS, 'embed'];
 const BOOLEANS = new Map([['1', true], ['true', true], ['0', false], ['false', false]]);
 
 // Link text is shown back in the notes; a pasted essay should not be, nor
@@ -34,32 +33,34 @@ function readNumber(key, text, notes) {
 
 // A comma list: unknown names are dropped with a note; if none is left of a
 // non-empty list, the whole parameter is ignored rather than hiding everything.
-function readList(name, text, notes) {
+function readList({ name, type, values }, text, notes) {
   const items = text.split(',').map((item) => item.trim()).filter(Boolean);
   if (items.length === 1 && (items[0] === 'all' || items[0] === 'none')) return items[0];
   const known = [];
   for (const item of items) {
-    const preset = name === 'presets' && findPreset(item);
+    const preset = type === 'preset list' && findPreset(item);
     const canonical = preset ? presetSlug(preset) : item;
-    if (LISTS[name].includes(canonical)) known.push(canonical);
+    if (values.includes(canonical)) known.push(canonical);
     else notes.push(`unknown ${name} name ${quoted(item)}`);
   }
   return known.length || items.length === 0 ? known : undefined;
 }
 
-function readValue(key, text, notes) {
-  if (NUMBER_KEYS.includes(key)) return readNumber(key, text, notes);
-  if (SWITCHES.includes(key)) {
-    if (!BOOLEANS.has(text)) notes.push(`${key}=${quoted(text)} is not 0 or 1`);
+// Each type's reader: the value a link's text gives, or undefined with a note.
+const READERS = {
+  number: ({ name }, text, notes) => readNumber(name, text, notes),
+  boolean({ name }, text, notes) {
+    if (!BOOLEANS.has(text)) notes.push(`${name}=${quoted(text)} is not 0 or 1`);
     return BOOLEANS.get(text);
-  }
-  if (key === 'preset') {
+  },
+  preset(_option, text, notes) {
     const preset = findPreset(text);
     if (!preset) notes.push(`unknown preset ${quoted(text)}`);
     return preset && presetSlug(preset);
-  }
-  return readList(key, text, notes);
-}
+  },
+  list: readList,
+  'preset list': readList,
+};
 
 export function readQuery(search) {
   const last = new Map();
@@ -71,12 +72,13 @@ export function readQuery(search) {
   const options = {};
   const notes = [];
   for (const [key, text] of last) {
-    if (!LINK_KEYS.includes(key)) {
+    const option = optionIn('url', key);
+    if (!option) {
       notes.push(`unknown parameter ${quoted(key)}`);
       continue;
     }
     if (count.get(key) > 1) notes.push(`${key} is given ${count.get(key)} times; the last is used`);
-    const value = readValue(key, text, notes);
+    const value = READERS[option.type](option, text, notes);
     if (value !== undefined) options[key] = value;
   }
   return { options, notes };
@@ -91,7 +93,9 @@ export function ignoredNote(notes) {
   return `The link was partly ignored: ${shown.join('; ')}.`;
 }
 
-const sameList = (a, b) => a.length === b.length && a.every((item, i) => item === b[i]);
+// The switches and lists of the link that differ from their defaults, in
+// the schema's order (the numbers and the preset come from describeCase).
+const WRITTEN = optionsIn('url').filter(({ type }) => type === 'boolean' || type.endsWith('list'));
 
 // Each value encoded on its own, so a list keeps its commas readable
 // ("controls=aDes,rJ"); URLSearchParams would write %2C.
@@ -100,10 +104,11 @@ export function queryFor(state, view) {
   const pairs = [];
   if (preset) pairs.push(['preset', [presetSlug(preset)]]);
   for (const [key, value] of changes) pairs.push([key, [String(value)]]);
-  for (const key of FLAG_KEYS) if (state[key]) pairs.push([key, ['1']]);
-  if (view.embed) pairs.push(['embed', ['1']]);
-  for (const name of Object.keys(LISTS)) {
-    if (!sameList(view[name], DEFAULT_VIEW[name])) pairs.push([name, view[name].length ? view[name] : ['none']]);
+  const given = { ...state, ...view };
+  for (const { name, type, default: initial } of WRITTEN) {
+    const value = given[name];
+    if (type === 'boolean' && value) pairs.push([name, ['1']]);
+    if (type !== 'boolean' && !sameList(value, initial)) pairs.push([name, value.length ? value : ['none']]);
   }
   const text = pairs.map(([key, values]) => `${key}=${values.map(encodeURIComponent).join(',')}`).join('&');
   return text ? `?${text}` : '';

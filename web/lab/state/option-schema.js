@@ -1,0 +1,52 @@
+// Every option of the lab, once: its name, its type, its default, the names a
+// list may hold, and where it may appear: in a link (url), in mountLab's
+// options (mount), as a name in controls= (controls). role says what it
+// sets: the state (getState, setState, the link), the view (fixed when the
+// lab is mounted) or the page around the lab. url.js reads links by it,
+// options.js checks mount options by it, and a test holds the docs' table of
+// link parameters to it. A part (the named positions, the reset, ...) is no
+// option but a name controls= takes.
+import { PRESETS, presetSlug } from './presets.js';
+import { FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
+
+const EVERYWHERE = Object.freeze(['url', 'mount', 'controls']);
+const LINK_AND_MOUNT = Object.freeze(['url', 'mount']);
+
+const stateOption = (name, type, where = EVERYWHERE) => ({ name, type, default: INITIAL_STATE[name], in: where, role: 'state' });
+
+// What controls= names, in the lab's order (so one view writes one link).
+const CONTROLLED = [
+  ...NUMBER_KEYS.map((name) => stateOption(name, 'number')),
+  ...FLAG_KEYS.map((name) => stateOption(name, 'boolean')),
+  // The named positions of the selected model, the reset button and the
+  // actions (copy link, downloads).
+  ...['positions', 'reset', 'actions'].map((name) => ({ name, type: 'part', in: ['controls'] })),
+];
+export const CONTROL_NAMES = Object.freeze(CONTROLLED.map(({ name }) => name));
+const PRESET_NAMES = Object.freeze(PRESETS.map(presetSlug));
+
+export const OPTIONS = Object.freeze([
+  ...CONTROLLED,
+  // null is what getState() reports when no preset matches.
+  { ...stateOption('preset', 'preset', LINK_AND_MOUNT), default: null, values: PRESET_NAMES },
+  { name: 'embed', type: 'boolean', default: false, in: LINK_AND_MOUNT, role: 'view' },
+  { name: 'controls', type: 'list', default: CONTROL_NAMES, values: CONTROL_NAMES, in: LINK_AND_MOUNT, role: 'view' },
+  // A link may name a preset loosely ("Exact nominal model").
+  { name: 'presets', type: 'preset list', default: PRESET_NAMES, values: PRESET_NAMES, in: LINK_AND_MOUNT, role: 'view' },
+  // The prefix of every id inside the lab, and where its links point.
+  { name: 'id', type: 'id', in: ['mount'], role: 'page' },
+  { name: 'linkBase', type: 'link base', in: ['mount'], role: 'page' },
+].map(Object.freeze));
+
+const BY_NAME = new Map(OPTIONS.map((option) => [option.name, option]));
+
+// The option called name, if it may appear in place ('url', 'mount', 'controls').
+export function optionIn(place, name) {
+  const option = BY_NAME.get(name);
+  return option?.in.includes(place) ? option : undefined;
+}
+
+export const optionsIn = (place) => OPTIONS.filter((option) => option.in.includes(place));
+export const optionsOfRole = (role) => OPTIONS.filter((option) => option.role === role);
+
+export const DEFAULT_VIEW = Object.freeze(Object.fromEntries(optionsOfRole('view').map((option) => [option.name, option.default])));
