@@ -164,6 +164,13 @@ async function keyboardWalk(page) {
       await page.keyboard.press('ControlOrMeta+A');
       await page.keyboard.type(String(start));
       assert.equal((await state(page))[key], start, `${key} typed back`);
+    } else if (stop.type === 'number' && (await state(page))[stop.id.replace(/^lab-|-box$/g, '')] === null) {
+      // An explicit model value, empty: typed, then emptied again.
+      const key = stop.id.replace(/^lab-|-box$/g, '');
+      await page.keyboard.type('0.5');
+      assert.equal((await state(page))[key], 0.5, `${key} typed`);
+      for (let k = 0; k < 3; k++) await page.keyboard.press('Backspace');
+      assert.equal((await state(page))[key], null, `${key} emptied`);
     } else if (stop.type === 'number') {
       const key = stop.id.replace(/^lab-|-box$/g, '');
       const start = (await state(page))[key];
@@ -198,7 +205,8 @@ async function keyboardWalk(page) {
     } else if (stop.text === 'Reset everything') {
       await page.keyboard.press('Space');
       const { preset, ...reset } = await state(page);
-      assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, certified: false });
+      assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, actualJ: null, actualB: null,
+        actualD: null, certified: false, hide: [] });
     } else if (stop.text === 'Copy link') {
       await page.keyboard.press('Enter');
       await page.getByText('Link copied.').waitFor();
@@ -225,9 +233,9 @@ test('the keyboard alone reaches and operates every control, in reading order', 
   const stops = await keyboardWalk(page);
   // Every focusable element of the lab, in document order; radios are one stop
   // (the walk moves to the next with the arrows), the link field shows only
-  // when the clipboard is blocked.
+  // when the clipboard is blocked and the Reveal button while a part is hidden.
   const expected = await page.evaluate(`[...document.querySelectorAll('.accel-lab :is(input, button, summary, [tabindex="0"])')]
-    .filter((element) => !element.hidden && !(element.type === 'radio' && !['0', '1'].includes(element.value)))
+    .filter((element) => !element.closest('[hidden]') && !(element.type === 'radio' && !['0', '1'].includes(element.value)))
     .map(${NAME_OF})`);
   assert.deepEqual(stops.map((stop) => stop.name), expected);
   assert.deepEqual((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);

@@ -62,7 +62,7 @@ function expected(core, state) {
   const model = attempt(() => core.selectedModel(params, pick(state, POSITION_KEYS)));
   const actual = model && attempt(() => core.actual(params, model));
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
-  const sweep = attempt(() => core.sweep(asked, model ? { ...range, model } : range));
+  const sweep = attempt(() => core.sweep(asked, actual ? { ...range, model } : range));
   return { nan, errors, bounds, model, actual, sweep };
 }
 

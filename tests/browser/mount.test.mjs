@@ -109,7 +109,8 @@ test('the handle: getState, setState, on("change"), link, destroy, and labs that
 
   assert.equal(outcome.before.preset, 'negative-acceleration');
   assert.equal(outcome.before.aDes, -1);
-  assert.deepEqual(outcome.keys.sort(), ['aDes', 'aFrom', 'aTo', 'bHat', 'certified', 'dMax', 'jHat', 'preset', 'rB', 'rJ', 'sB', 'sD', 'sJ', 'v'].sort());
+  assert.deepEqual(outcome.keys.sort(), ['aDes', 'aFrom', 'aTo', 'actualB', 'actualD', 'actualJ', 'bHat', 'certified', 'dMax', 'hide',
+    'jHat', 'preset', 'rB', 'rJ', 'sB', 'sD', 'sJ', 'v'].sort());
   assert.deepEqual(outcome.afterSet.a, { ...outcome.before, aDes: 1, rJ: 0, rB: 0, dMax: 0, sJ: -1, preset: 'exact-nominal-model' });
   assert.deepEqual(outcome.afterSet.b, outcome.before);
   // a heard its own two changes (setState, the radio); b heard only its own.
@@ -122,7 +123,7 @@ test('the handle: getState, setState, on("change"), link, destroy, and labs that
     'TypeError: unknown state key rj',
     'TypeError: rJ must be a number, got string',
     'TypeError: unknown preset nope',
-    "TypeError: unknown lab event click; there is only 'change'",
+    "TypeError: unknown lab event click; there are only 'change' and 'reveal'",
     'TypeError: a lab with id a is already mounted',
     'TypeError: unknown controls name x',
     'TypeError: embed must be a boolean, got string',

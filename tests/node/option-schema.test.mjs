@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { readFile, readdir } from 'node:fs/promises';
 import { test } from 'node:test';
 import { CONTROL_NAMES, DEFAULT_VIEW, OPTIONS, optionsIn } from '../../web/lab/state/option-schema.js';
-import { readOptions } from '../../web/lab/state/options.js';
+import { applyState, readOptions } from '../../web/lab/state/options.js';
 import { queryFor, readQuery } from '../../web/lab/state/url.js';
 
 const root = new URL('../../', import.meta.url);
@@ -64,12 +64,14 @@ test('the default lab writes an empty link, and every option read from a link re
   assert.deepEqual(initial.view, DEFAULT_VIEW);
   // One value other than the default for each option a link takes.
   const query = '?preset=negative-acceleration&jHat=1.5&rJ=0.3&bHat=0.4&rB=0.05&dMax=0.1&v=-2&aDes=0.5&sJ=-1&sB=0.25'
-    + '&sD=1&aFrom=-3&aTo=4&certified=1&embed=1&controls=aDes,rJ,certified,reset&presets=zero-acceleration-command';
+    + '&sD=1&aFrom=-3&aTo=4&actualJ=0.1&actualB=0.2&actualD=0&certified=1&hide=selected,band&embed=1'
+    + '&controls=aDes,rJ,certified,reset&presets=zero-acceleration-command';
   const read = fromLink(query);
   assert.deepEqual(readQuery(query).notes, []);
   const again = fromLink(queryFor(read.state, read.view));
   assert.deepEqual(again, read);
   assert.deepEqual(read.view, { embed: true, controls: ['rJ', 'aDes', 'certified', 'reset'], presets: ['zero-acceleration-command'] });
+  assert.deepEqual([read.state.actualJ, read.state.actualD, read.state.hide], [0.1, 0, ['band', 'selected']]);
   for (const { name, role } of optionsIn('url')) {
     if (name !== 'preset') assert.notDeepEqual((role === 'view' ? read.view : read.state)[name], (role === 'view' ? DEFAULT_VIEW : initial.state)[name], name);
   }
@@ -96,4 +98,13 @@ test('a link and a mount option are checked by the same type', () => {
     'TypeError: unknown lab option x',
     'TypeError: id must be a letter followed by up to 39 letters, digits, _ or -, got 1a',
   ]);
+});
+
+test('an explicit model value takes precedence over its position; setting the position alone releases it', () => {
+  const both = fromLink('?sJ=1&actualJ=0.1').state;
+  assert.deepEqual([both.sJ, both.actualJ], [1, 0.1]);
+  const released = applyState(both, { sJ: -1 });
+  assert.deepEqual([released.sJ, released.actualJ], [-1, null]);
+  const kept = applyState(both, { preset: 'negative-acceleration', sB: 0 });
+  assert.deepEqual([kept.aDes, kept.actualJ, kept.actualB], [-1, 0.1, null]);
 });

@@ -4,6 +4,7 @@
 // share only the core, whose calls are pure. The page, the embed, the single
 // file and every host page mount labs this way. This module is also the
 // mount API's bundle entry (build/site/accel-lab.js).
+import { releasingExplicit } from '../state/actual-model.js';
 import { createActions } from '../exports/actions.js';
 import { createAnnouncer } from '../views/announcer.js';
 import { createChart } from '../views/chart.js';
@@ -15,12 +16,13 @@ import { showNote } from '../views/note.js';
 import { CONTROL_NAMES } from '../state/option-schema.js';
 import { applyState, publicState, readOptions } from '../state/options.js';
 import { createPlotTable } from '../views/plot-table.js';
-import { QUANTITIES } from '../state/quantities.js';
+import { ACTUAL_KEYS, QUANTITIES } from '../state/quantities.js';
 import { createReadouts } from '../views/readouts.js';
 import { createState } from '../state/state.js';
 import { createSwitches } from '../views/switches.js';
 import { createLabMarkup } from '../views/template.js';
 import { queryFor } from '../state/url.js';
+import { createWaiting } from '../views/waiting.js';
 
 // Where each quantity's control sits, in order.
 const CONTROL_GROUPS = {
@@ -28,7 +30,11 @@ const CONTROL_GROUPS = {
   'command-controls': ['v', 'aDes'],
   'sweep-controls': ['aFrom', 'aTo'],
   'position-controls': ['sJ', 'sB', 'sD'],
+  'actual-controls': ACTUAL_KEYS,
 };
+
+// What a handle's on() listens to: every change of the state, and a reveal.
+const EVENTS = ['change', 'reveal'];
 
 const mountedIds = new Set();
 let mounted = 0;
@@ -44,6 +50,7 @@ function nextId() {
 function removeUnshown(root, view) {
   const part = (name) => root.querySelector(`[data-part="${name}"]`);
   for (const name of CONTROL_NAMES) if (!(name in QUANTITIES) && !view.controls.includes(name)) part(name).remove();
+  if (!ACTUAL_KEYS.some((key) => view.controls.includes(key))) part('actual-hint').remove();
   if (view.presets.length === 0) part('presets-panel').remove();
   if (view.embed) part('lesson').remove();
 }
@@ -63,9 +70,9 @@ function removeEmpty(root, view) {
 /**
  * Mounts a lab in element (which must be in the document) and resolves, once
  * the core is loaded and the lab has drawn, to its handle. options: the
- * state (jHat, ..., certified, preset), the view (embed, controls, presets),
- * id (the prefix of its ids) and linkBase (where its links point); the
- * option schema (option-schema.js) lists them all.
+ * state (jHat, ..., actualJ, actualB, actualD, certified, preset, hide), the
+ * view (embed, controls, presets), id (the prefix of its ids) and linkBase
+ * (where its links point); option-schema.js lists them all.
  */
 export async function mountLab(element, options = {}) {
   if (!(element instanceof Element) || !element.isConnected) {
@@ -89,7 +96,7 @@ export async function mountLab(element, options = {}) {
   let lastEdited = null;
   const controls = createControls(idFor, (key, value) => {
     lastEdited = key;
-    state.set({ [key]: value });
+    state.set(releasingExplicit({ [key]: value }));
   });
   for (const [name, keys] of Object.entries(CONTROL_GROUPS)) {
     controls.mount(part(name), keys.filter((key) => view.controls.includes(key)));
@@ -104,6 +111,16 @@ export async function mountLab(element, options = {}) {
 
   const chart = createChart(part('plot'), {
     emptyNote: part('plot-empty'), captionText: part('plot-caption'), description: part('plot-description'),
+    legend: part('legend'),
+  });
+  // Who revealed: the button, or the handle (reveal, setState); the
+  // 'reveal' event says so, and the button moves focus to the caption, which
+  // now says what was revealed.
+  let revealedBy = 'handle';
+  const waiting = createWaiting({ box: part('waiting'), text: part('waiting-text'), button: part('reveal') }, () => {
+    revealedBy = 'button';
+    state.set({ hide: [] });
+    part('plot-caption').focus();
   });
   const readouts = createReadouts(part('readouts'));
   const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table'), bandWords: part('data-band') });
@@ -141,6 +158,7 @@ export async function mountLab(element, options = {}) {
     controls.sync(current);
     choices.sync(current);
     switches.sync(current);
+    waiting.render(current.hide);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
     readouts.render(result);
     table.render(result);
@@ -150,6 +168,17 @@ export async function mountLab(element, options = {}) {
   state.subscribe(render);
   render(state.get());
   root.dataset.ready = 'true';
+
+  // 'reveal' listeners hear which parts a change showed again, after the redraw.
+  const revealListeners = new Set();
+  let hidden = state.get().hide;
+  state.subscribe((current) => {
+    const revealed = hidden.filter((part) => !current.hide.includes(part));
+    const by = revealedBy;
+    hidden = current.hide;
+    revealedBy = 'handle';
+    if (revealed.length) for (const listener of revealListeners) listener({ revealed, by });
+  });
 
   let destroyed = false;
   const alive = () => {
@@ -164,24 +193,37 @@ export async function mountLab(element, options = {}) {
       alive();
       state.set(applyState(state.get(), patch));
     },
+    // Shows every hidden part; hide(parts) holds back parts again ('all',
+    // 'none' or a list of band, readouts, candidates, selected), for a next
+    // question. Both are setState({ hide }).
+    reveal() {
+      handle.setState({ hide: [] });
+    },
+    hide(parts = 'all') {
+      handle.setState({ hide: parts });
+    },
     on(event, listener) {
       alive();
-      if (event !== 'change') throw new TypeError(`unknown lab event ${String(event)}; there is only 'change'`);
-      if (typeof listener !== 'function') throw new TypeError("on('change', listener) needs a function");
+      if (!EVENTS.includes(event)) throw new TypeError(`unknown lab event ${String(event)}; there are only 'change' and 'reveal'`);
+      if (typeof listener !== 'function') throw new TypeError(`on('${event}', listener) needs a function`);
       // A failing listener is reported, not thrown into the lab's redraw, so
       // a bug in the host page cannot leave this lab half drawn.
-      return state.subscribe(() => {
+      const guarded = (...args) => {
         try {
-          listener(handle.getState());
+          listener(...args);
         } catch (error) {
           reportError(error);
         }
-      });
+      };
+      if (event === 'change') return state.subscribe(() => guarded(handle.getState()));
+      revealListeners.add(guarded);
+      return () => revealListeners.delete(guarded);
     },
     link,
     destroy() {
       if (destroyed) return;
       destroyed = true;
+      revealListeners.clear();
       announcer.destroy();
       table.destroy();
       chart.destroy();

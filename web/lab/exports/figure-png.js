@@ -11,24 +11,26 @@ const SIZE = { width: 960, height: 600 };
 const PIXEL_RATIO = 2;
 
 // The page's legend, in the same order and words: each item drawn like its
-// dataset (the dashed line, the diamond), so print in grey still tells them apart.
+// dataset (the dashed line, the diamond), so print in grey still tells them
+// apart; part: the hidden part (hidden-parts.js) that takes the item with it.
 const LEGEND = [
-  { label: 'a_max', text: 'allowed band [a_min, a_max]', pointStyle: 'rect' },
+  { label: 'a_max', text: 'allowed band [a_min, a_max]', pointStyle: 'rect', part: 'band' },
   { label: 'nominal a', text: 'nominal prediction a = a_des', pointStyle: 'line' },
-  { label: 'selected a', text: 'selected actual model', pointStyle: 'rectRot' },
-  { label: 'band end', text: 'band ends at the current a_des', pointStyle: 'circle' },
+  { label: 'selected a', text: 'selected actual model', pointStyle: 'rectRot', part: 'selected' },
+  { label: 'band end', text: 'band ends at the current a_des', pointStyle: 'circle', part: 'band' },
 ];
 
 // Chart.js styles a point-style legend item like the dataset's points, which
 // have no dashes; the nominal line's dash comes from the dataset itself.
-function legendLabels(chart) {
+const legendLabels = (shown) => (chart) => {
   const items = Legend.defaults.labels.generateLabels(chart);
-  return LEGEND.map(({ label, ...shown }) => ({
+  return LEGEND.filter(({ part }) => !part || shown[part]).map(({ label, text, pointStyle }) => ({
     ...items.find((item) => item.text === label),
     lineDash: chart.data.datasets.find((set) => set.label === label).borderDash,
-    ...shown,
+    text,
+    pointStyle,
   }));
-}
+};
 
 const paper = {
   id: 'paper',
@@ -56,7 +58,7 @@ export function figurePng(holder, result, state) {
     plugins: {
       title: { display: true, text: TITLE, font: { size: 18, weight: '600' }, color: palette.text },
       subtitle: { display: true, text: captionLines(result, state), font: { size: 13 }, color: palette.text, padding: { bottom: 8 } },
-      legend: { display: true, labels: { usePointStyle: true, generateLabels: legendLabels, color: palette.text } },
+      legend: { display: true, labels: { usePointStyle: true, generateLabels: legendLabels(result.shown), color: palette.text } },
     },
   }, [paper]);
   chart.resize(SIZE.width, SIZE.height);

@@ -5,15 +5,18 @@
 // acceleration is a value, not a bound.
 import { AccelInputError } from '../../api/index.mjs';
 import { NEAREST, outward } from '../views/format.js';
-import { NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
+import { modelOf } from './actual-model.js';
+import { shownParts } from './hidden-parts.js';
+import { ACTUAL_KEYS, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
 
 // The core's messages use the lesson's symbols ("J_min = Jhat - rJ must be
 // > 0, got 0"); these are the symbols that name a control.
 const SYMBOL_KEYS = {
   Jhat: 'jHat', Bhat: 'bHat', rJ: 'rJ', rB: 'rB', D: 'dMax', v: 'v', a_des: 'aDes',
   sJ: 'sJ', sB: 'sB', sD: 'sD', 'sweep from': 'aFrom', 'sweep to': 'aTo',
+  'actual J': 'actualJ', 'actual B': 'actualB', 'actual d': 'actualD',
 };
-const SYMBOL_PATTERN = /sweep from|sweep to|[A-Za-z_]+/g;
+const SYMBOL_PATTERN = /sweep from|sweep to|actual [JBd]\b|[A-Za-z_]+/g;
 
 function keysNamedIn(message) {
   const keys = (message.match(SYMBOL_PATTERN) ?? []).map((word) => SYMBOL_KEYS[word]).filter(Boolean);
@@ -47,26 +50,33 @@ function certifiedParameters(params) {
 }
 
 // Each stage needs the previous one: no selected model without a valid box,
-// and the band is drawn without the model if only the position is invalid.
-// round is how the result's ends are printed (format.js). This is the one
-// call per redraw: every view, export and announcement reads its result, so
-// the certified sweep (milliseconds, the costliest call) is made once.
+// and the band is drawn without the model's line if the core rejects the
+// model (a position out of [-1, 1], an explicit J <= 0) or its acceleration.
+// The model's components given explicitly replace the position's
+// (actual-model.js); the core says whether the model lies inside the box.
+// round is how the result's ends are printed (format.js); shown says which
+// parts the views may render (hidden-parts.js). This is the one call per
+// redraw: every view, export and announcement reads its result, so the
+// certified sweep (milliseconds, the costliest call) is made once.
 export function evaluate(core, state) {
   const { certified } = state;
-  const mode = { certified, round: certified ? outward(core) : NEAREST };
-  const errors = NUMBER_KEYS.filter((key) => !Number.isFinite(state[key])).map((key) => ({
-    message: 'Enter a number.',
-    keys: [key],
-  }));
+  const mode = { certified, round: certified ? outward(core) : NEAREST, shown: shownParts(state.hide) };
+  // An explicit value may be absent (null), but not half typed.
+  const empty = [
+    ...NUMBER_KEYS.filter((key) => !Number.isFinite(state[key])),
+    ...ACTUAL_KEYS.filter((key) => Number.isNaN(state[key])),
+  ];
+  const errors = empty.map((key) => ({ message: 'Enter a number.', keys: [key] }));
   if (errors.length > 0) return { ...mode, errors };
 
   const params = pick(state, PARAMETER_KEYS);
   const asked = certified ? certifiedParameters(params) : params;
   const bounds = attempt(errors, () => core.bounds(asked));
   if (!bounds) return { ...mode, errors };
-  const model = attempt(errors, () => core.selectedModel(params, pick(state, POSITION_KEYS)));
+  const atPosition = attempt(errors, () => core.selectedModel(params, pick(state, POSITION_KEYS)));
+  const model = atPosition && modelOf(atPosition, state);
   const actual = model && attempt(errors, () => core.actual(params, model));
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
-  const sweep = attempt(errors, () => core.sweep(asked, model ? { ...range, model } : range));
+  const sweep = attempt(errors, () => core.sweep(asked, actual ? { ...range, model } : range));
   return { ...mode, bounds, model, actual, sweep, errors };
 }

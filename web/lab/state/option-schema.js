@@ -6,8 +6,9 @@
 // options.js checks mount options by it, and a test holds the docs' table of
 // link parameters to it. A part (the named positions, the reset, ...) is no
 // option but a name controls= takes.
+import { HIDEABLE_PARTS } from './hidden-parts.js';
 import { PRESETS, presetSlug } from './presets.js';
-import { FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
+import { ACTUAL_KEYS, FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
 
 const EVERYWHERE = Object.freeze(['url', 'mount', 'controls']);
 const LINK_AND_MOUNT = Object.freeze(['url', 'mount']);
@@ -17,10 +18,12 @@ const stateOption = (name, type, where = EVERYWHERE) => ({ name, type, default: 
 // What controls= names, in the lab's order (so one view writes one link).
 const CONTROLLED = [
   ...NUMBER_KEYS.map((name) => stateOption(name, 'number')),
+  // null: the component follows the selected position (actual-model.js).
+  ...ACTUAL_KEYS.map((name) => stateOption(name, 'number or null')),
   ...FLAG_KEYS.map((name) => stateOption(name, 'boolean')),
-  // The named positions of the selected model, the reset button and the
-  // actions (copy link, downloads).
-  ...['positions', 'reset', 'actions'].map((name) => ({ name, type: 'part', in: ['controls'] })),
+  // The named positions of the selected model, the reset button, the actions
+  // (copy link, downloads) and the Reveal button, shown while a part is hidden.
+  ...['positions', 'reset', 'actions', 'reveal'].map((name) => ({ name, type: 'part', in: ['controls'] })),
 ];
 export const CONTROL_NAMES = Object.freeze(CONTROLLED.map(({ name }) => name));
 const PRESET_NAMES = Object.freeze(PRESETS.map(presetSlug));
@@ -29,6 +32,7 @@ export const OPTIONS = Object.freeze([
   ...CONTROLLED,
   // null is what getState() reports when no preset matches.
   { ...stateOption('preset', 'preset', LINK_AND_MOUNT), default: null, values: PRESET_NAMES },
+  { ...stateOption('hide', 'list', LINK_AND_MOUNT), values: HIDEABLE_PARTS },
   { name: 'embed', type: 'boolean', default: false, in: LINK_AND_MOUNT, role: 'view' },
   { name: 'controls', type: 'list', default: CONTROL_NAMES, values: CONTROL_NAMES, in: LINK_AND_MOUNT, role: 'view' },
   // A link may name a preset loosely ("Exact nominal model").

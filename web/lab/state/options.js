@@ -2,6 +2,7 @@
 // by its type in the option schema (option-schema.js). A wrong option is a
 // TypeError here, as a wrong parameter is in the JS API; url.js turns a
 // link's text into these values and notes what it cannot use instead.
+import { releasingExplicit } from './actual-model.js';
 import { DEFAULT_VIEW, optionIn, optionsOfRole } from './option-schema.js';
 import { findPreset, matchingPreset, presetParameters, presetSlug } from './presets.js';
 import { INITIAL_STATE } from './quantities.js';
@@ -36,6 +37,8 @@ function listValue({ name, values }, value) {
 // Each type's check: the value as the lab holds it, or a TypeError.
 const CHECKS = {
   number: ({ name }, value) => (typeof value === 'number' ? value : fail(`${name} must be a number, got ${describe(value)}`)),
+  'number or null': ({ name }, value) => (typeof value === 'number' || value === null ? value
+    : fail(`${name} must be a number or null, got ${describe(value)}`)),
   boolean: ({ name }, value) => (typeof value === 'boolean' ? value : fail(`${name} must be a boolean, got ${describe(value)}`)),
   preset: (_option, value) => (value === null || (typeof value === 'string' && findPreset(value)) ? value
     : fail(`unknown preset ${String(value)}`)),
@@ -51,15 +54,16 @@ const checked = (option, value) => CHECKS[option.type](option, value);
 const STATE_NAMES = optionsOfRole('state').map(({ name }) => name);
 
 // The state patch makes of current: a preset's parameters first, then the
-// single values on top, as a link reads. Numbers need not be finite: the
-// lab shows "Enter a number" for NaN, as for an emptied box.
+// single values on top, as a link reads; a position given without its
+// explicit value releases that (actual-model.js). Numbers need not be
+// finite: the lab shows "Enter a number" for NaN, as for an emptied box.
 export function applyState(current, patch) {
   checkObject(patch, 'the state');
   const entries = defined(patch);
   const unknown = entries.find(([key]) => !STATE_NAMES.includes(key));
   if (unknown) fail(`unknown state key ${unknown[0]}`);
   const { preset, ...values } = Object.fromEntries(entries.map(([key, value]) => [key, checked(optionIn('mount', key), value)]));
-  return { ...current, ...(preset ? presetParameters(findPreset(preset)) : {}), ...values };
+  return { ...current, ...(preset ? presetParameters(findPreset(preset)) : {}), ...releasingExplicit(values) };
 }
 
 // The given options of one role, checked.

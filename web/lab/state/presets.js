@@ -1,6 +1,7 @@
 // The named setups: the lesson's presets (parameter changes from the default
 // example) and the named positions of the selected actual model in the box.
-import { INITIAL_STATE, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, pick } from './quantities.js';
+import { hasExplicit } from './actual-model.js';
+import { ACTUAL_KEYS, INITIAL_STATE, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, pick } from './quantities.js';
 
 export const PRESETS = [
   { name: 'Default example', set: {} },
@@ -31,7 +32,9 @@ export function matchingPreset(state) {
   return PRESETS.find((preset) => sameValues(state, presetParameters(preset)));
 }
 
+// None while a component is given explicitly: the model is then not the one at a position.
 export function matchingPosition(state) {
+  if (hasExplicit(state)) return undefined;
   return POSITIONS.find((position) => sameValues(pick(state, POSITION_KEYS), position.at));
 }
 
@@ -51,7 +54,7 @@ export function describeCase(state) {
   const matching = matchingPreset(state);
   const preset = matching === PRESETS[0] ? undefined : matching;
   const start = preset ? { ...INITIAL_STATE, ...presetParameters(preset) } : INITIAL_STATE;
-  const changes = NUMBER_KEYS.filter((key) => Number.isFinite(state[key]) && state[key] !== start[key])
+  const changes = [...NUMBER_KEYS, ...ACTUAL_KEYS].filter((key) => Number.isFinite(state[key]) && state[key] !== start[key])
     .map((key) => [key, state[key]]);
   return { preset, changes };
 }

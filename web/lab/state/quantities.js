@@ -10,6 +10,10 @@ export const POSITION_KEYS = ['sJ', 'sB', 'sD'];
 // The requested-acceleration range of the plot.
 export const SWEEP_KEYS = ['aFrom', 'aTo'];
 export const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS];
+// The selected model's J, B and d given explicitly, anywhere (even outside
+// the box), each in place of what its position gives; null when it follows
+// the position (actual-model.js).
+export const ACTUAL_KEYS = ['actualJ', 'actualB', 'actualD'];
 // Switches, booleans in the state (0/1 in the URL), each with its switch in
 // the controls. certified: the band and the bounds are the core's certified
 // ones, for the numbers as typed, printed outward (evaluate.js, format.js).
@@ -30,7 +34,10 @@ const UNITS = {
 };
 
 // symbol: [base, subscript], the lesson's notation (e.g. r_J), or null.
-// slider: false marks a control typed only, with no natural range.
+// slider: false marks a control typed only, with no natural range. An
+// initial null marks a value that may be absent; emptyText says what an
+// empty box means.
+const EXPLICIT = { step: 0.01, initial: null, slider: false, emptyText: 'position' };
 export const QUANTITIES = {
   jHat: { symbol: ['Ĵ', ''], name: 'nominal inertia', unit: UNITS.inertia, min: 0.1, max: 3, step: 0.01, initial: 1 },
   rJ: { symbol: ['r', 'J'], name: 'inertia half-width', unit: UNITS.inertia, min: 0, max: 1.5, step: 0.01, initial: 0.2 },
@@ -45,15 +52,20 @@ export const QUANTITIES = {
   sD: { symbol: ['s', 'D'], name: 'disturbance position', unit: UNITS.none, min: -1, max: 1, step: 0.05, initial: -0.5 },
   aFrom: { symbol: null, name: 'sweep from', unit: UNITS.acceleration, step: 0.5, initial: -2, slider: false },
   aTo: { symbol: null, name: 'sweep to', unit: UNITS.acceleration, step: 0.5, initial: 2, slider: false },
+  actualJ: { symbol: ['J', ''], name: 'actual inertia', unit: UNITS.inertia, ...EXPLICIT },
+  actualB: { symbol: ['B', ''], name: 'actual damping', unit: UNITS.damping, ...EXPLICIT },
+  actualD: { symbol: ['d', ''], name: 'actual disturbance', unit: UNITS.torque, ...EXPLICIT },
 };
 
 export const UNIT_TEXT = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.text]));
 export const UNIT_ASCII = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.ascii]));
 export const UNIT_SPOKEN = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.spoken]));
 
+// hide: the parts not shown until the student reveals them (hidden-parts.js).
 export const INITIAL_STATE = Object.freeze({
-  ...Object.fromEntries(NUMBER_KEYS.map((key) => [key, QUANTITIES[key].initial])),
+  ...Object.fromEntries([...NUMBER_KEYS, ...ACTUAL_KEYS].map((key) => [key, QUANTITIES[key].initial])),
   certified: false,
+  hide: Object.freeze([]),
 });
 
 export function pick(state, keys) {

@@ -5,7 +5,7 @@
 export const sameList = (a, b) => a.length === b.length && a.every((item, i) => item === b[i]);
 
 // Object.is, so that a box left empty (NaN) does not redraw on every key; a
-// list of names by its names.
+// list of names (hide) by its names.
 const same = (a, b) => Object.is(a, b) || (Array.isArray(a) && Array.isArray(b) && sameList(a, b));
 
 export function createState(initial) {

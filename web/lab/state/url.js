@@ -46,9 +46,12 @@ function readList({ name, type, values }, text, notes) {
   return known.length || items.length === 0 ? known : undefined;
 }
 
-// Each type's reader: the value a link's text gives, or undefined with a note.
+// Each type's reader: the value a link's text gives, or undefined with a
+// note. A link cannot say null: an explicit model value it leaves out
+// follows the position.
 const READERS = {
   number: ({ name }, text, notes) => readNumber(name, text, notes),
+  'number or null': ({ name }, text, notes) => readNumber(name, text, notes),
   boolean({ name }, text, notes) {
     if (!BOOLEANS.has(text)) notes.push(`${name}=${quoted(text)} is not 0 or 1`);
     return BOOLEANS.get(text);

@@ -6,7 +6,8 @@
 // the exact digits where they are certain and otherwise rounded outward
 // ("Certified acceleration range now 0.583 to 1.625 ..., worst error
 // 0.625"). Errors are not repeated here: the message beside the control is
-// an alert of its own.
+// an alert of its own. A hidden part is said to be hidden, so a reveal is
+// news too.
 import { fixedText, spoken } from './format.js';
 import { UNIT_SPOKEN } from '../state/quantities.js';
 
@@ -14,18 +15,22 @@ const SETTLE_MS = 600;
 
 const say = (x) => spoken(fixedText(x, 3));
 
+const HIDDEN = 'hidden until you reveal it';
+
 // The result in parts, [subject, value], each compared with what was last said.
-function parts({ certified, round, bounds, actual, sweep }) {
+function parts({ certified, round, bounds, actual, sweep, shown }) {
   const unit = UNIT_SPOKEN.acceleration;
   const range = certified ? 'certified acceleration range' : 'acceleration range';
   if (!bounds) return { band: [range, 'none, while an input breaks a rule'] };
   const band = round.range(bounds.acceleration, bounds.ends?.acceleration, 3);
   const [lo, hi] = [spoken(band.lo), spoken(band.hi)];
   const worst = round.bound(bounds.worstError, bounds.ends?.worstError, 3).text;
+  const said = shown.readouts ? `${lo} to ${hi} ${unit}, worst error ${worst}` : `${lo} to ${hi} ${unit}`;
+  const selected = actual ? `${say(actual.acceleration)} ${unit}${actual.insideBox ? '' : ', outside the box'}` : 'none';
   return {
-    band: [range, `${lo} to ${hi} ${unit}, worst error ${worst}`],
-    selected: ['selected model', actual ? `${say(actual.acceleration)} ${unit}` : 'none'],
-    plot: ['plot', sweep ? 'shows the band' : 'shows no band'],
+    band: [range, shown.band ? said : HIDDEN],
+    selected: ['selected model', shown.selected ? selected : HIDDEN],
+    plot: ['plot', sweep ? `shows ${shown.band ? 'the band' : 'no band yet'}` : 'shows no band'],
   };
 }
 
@@ -40,12 +45,19 @@ function announcement(current, said) {
   return `${text.charAt(0).toUpperCase()}${text.slice(1)}.`;
 }
 
+const sameShown = (a, b) => Object.keys(a).every((part) => a[part] === b[part]);
+
 export function createAnnouncer(element) {
   let said = null;
   let timer = null;
+  let shown = null;
   return {
     render(result) {
       const current = parts(result);
+      // A part just hidden takes the last announcement with it at once: it
+      // may hold that part's numbers, and the next one waits for a pause.
+      if (shown && !sameShown(shown, result.shown)) element.textContent = '';
+      shown = result.shown;
       // The lab as it opens is on screen; only changes are news.
       if (said === null) {
         said = current;

@@ -175,28 +175,53 @@ function options({ plugins, ...extra }) {
 
 const bandName = (certified) => (certified ? 'the certified band' : 'the band');
 
+// "the band is hidden until you reveal it", for what a lab holds back.
+function hiddenClause(names) {
+  const [verb, pronoun] = names.length > 1 ? ['are', 'them'] : ['is', 'it'];
+  return `${names.join(' and ')} ${verb} hidden until you reveal ${pronoun}`;
+}
+
 // The plot in words: the case, then the band and the selected model at the
-// current request. Shown under the plot (what a phone user reads while
-// dragging, and a printout's record of the inputs), read as the canvas's
-// description, and the subtitle of an exported figure.
-export function captionLines({ certified, round, bounds, actual, sweep }, state) {
+// current request, as far as they are shown. Shown under the plot (what a
+// phone user reads while dragging, and a printout's record of the inputs),
+// read as the canvas's description, and the subtitle of an exported figure.
+export function captionLines({ certified, round, bounds, actual, sweep, shown }, state) {
   if (!sweep) return ['No band while an input breaks a rule.'];
   const unit = UNIT_TEXT.acceleration;
-  const band = rangeText(bounds.acceleration, bounds.ends?.acceleration, unit, round);
-  let atRequest = `At a_des = ${quantityText(state.aDes, unit)} ${bandName(certified)} is `
-    + `${band.text}${band.enclosure ? ' ✓' : ''}`;
-  if (actual) atRequest += ` and the selected model gives ${quantityText(actual.acceleration, unit)}`;
+  const said = [];
+  if (shown.band) {
+    const band = rangeText(bounds.acceleration, bounds.ends?.acceleration, unit, round);
+    said.push(`${bandName(certified)} is ${band.text}${band.enclosure ? ' ✓' : ''}`);
+  }
+  if (actual && shown.selected) {
+    const outside = actual.insideBox ? '' : ' (outside the box)';
+    said.push(`the selected model${outside} gives ${quantityText(actual.acceleration, unit)}`);
+  }
+  const held = [!shown.band && bandName(certified), actual && !shown.selected && 'the selected model'].filter(Boolean);
+  let atRequest = `At a_des = ${quantityText(state.aDes, unit)}`;
+  if (said.length) atRequest += ` ${said.join(' and ')}`;
+  if (held.length) atRequest += `${said.length ? ';' : ':'} ${hiddenClause(held)}`;
   return [`${caseSentence(state)}.`, `${atRequest}.`];
 }
 
 // The plot's shape in words, for its description: the band at both ends of
 // the sweep (the caption gives it at the current request) and the lines in it.
-export function shapeSentence({ certified, round, sweep }) {
+// A model outside the box need not lie inside the band.
+export function shapeSentence({ certified, round, sweep, actual, shown }) {
   if (!sweep) return '';
   const unit = UNIT_TEXT.acceleration;
+  const selected = Boolean(sweep.selected) && shown.selected;
+  if (!shown.band) {
+    const lines = selected ? 'the nominal line (dashed) and the selected model (diamonds)' : 'the nominal line (dashed)';
+    return `The plot shows ${lines}; ${hiddenClause([bandName(certified)])}.`;
+  }
   const at = (i) => `${bandText(sweep.lo[i], sweep.hi[i], unit, round)} at a_des = ${quantityText(sweep.aDes[i], unit)}`;
-  const lines = sweep.selected ? 'The nominal line (dashed) and the selected model (diamonds) lie' : 'The nominal line (dashed) lies';
-  return `Across the plot ${bandName(certified)} goes from ${at(0)} to ${at(sweep.aDes.length - 1)}. ${lines} inside it.`;
+  let lines = 'The nominal line (dashed) lies inside it.';
+  if (selected && actual.insideBox) lines = 'The nominal line (dashed) and the selected model (diamonds) lie inside it.';
+  if (selected && !actual.insideBox) {
+    lines = 'The nominal line (dashed) lies inside it; the selected model (diamonds) lies outside the box, so it need not.';
+  }
+  return `Across the plot ${bandName(certified)} goes from ${at(0)} to ${at(sweep.aDes.length - 1)}. ${lines}`;
 }
 
 // A chart of the lab's datasets in palette; extra adds to its options and
@@ -210,22 +235,31 @@ export function buildChart(canvas, palette, extra = {}, plugins = []) {
 }
 
 // Puts one evaluated state on chart; an empty chart when there is no band.
+// A hidden part gets no data, and the axes fit only what is drawn, so not
+// even their limits tell where a hidden band lies.
 export function plot(chart, result, state) {
-  const { bounds, sweep } = result;
+  const { bounds, sweep, shown } = result;
   roundings.set(chart, result.round);
   const sets = chart.data.datasets;
   for (const set of sets) set.data = [];
   chart.options.plugins.requestLine.x = null;
   if (sweep) {
-    sets[BAND_MIN].data = toPoints(sweep.aDes, sweep.lo);
-    sets[BAND_MAX].data = toPoints(sweep.aDes, sweep.hi);
+    const drawn = [sweep.nominal];
     sets[NOMINAL].data = toPoints(sweep.aDes, sweep.nominal);
-    if (sweep.selected) sets[SELECTED].data = toPoints(sweep.aDes, sweep.selected);
-    const [lo, hi] = bounds.acceleration;
-    sets[MARKER].data = [{ x: state.aDes, y: lo }, { x: state.aDes, y: hi }];
+    if (shown.band) {
+      sets[BAND_MIN].data = toPoints(sweep.aDes, sweep.lo);
+      sets[BAND_MAX].data = toPoints(sweep.aDes, sweep.hi);
+      const [lo, hi] = bounds.acceleration;
+      sets[MARKER].data = [{ x: state.aDes, y: lo }, { x: state.aDes, y: hi }];
+      drawn.push(sweep.lo, sweep.hi);
+    }
+    if (sweep.selected && shown.selected) {
+      sets[SELECTED].data = toPoints(sweep.aDes, sweep.selected);
+      drawn.push(sweep.selected);
+    }
     chart.options.plugins.requestLine.x = state.aDes;
     Object.assign(chart.options.scales.x, { min: sweep.aDes[0], max: sweep.aDes.at(-1) });
-    Object.assign(chart.options.scales.y, niceLimits([sweep.lo, sweep.hi, sweep.nominal, sweep.selected ?? []]));
+    Object.assign(chart.options.scales.y, niceLimits(drawn));
   }
   chart.update('none');
 }
@@ -237,7 +271,8 @@ const PRINT_PIXEL_RATIO = 3;
 
 // The live chart: repainted when the screen turns dark or light, and for
 // printing in the paper palette at three times the screen's density.
-export function createChart(canvas, { emptyNote, captionText, description }) {
+// legend: the page's legend; an item marked data-shows hides with its part.
+export function createChart(canvas, { emptyNote, captionText, description, legend }) {
   const chart = buildChart(canvas, paletteOf(canvas));
   const repaint = (palette, pixelRatio) => {
     paint(chart, palette);
@@ -255,6 +290,7 @@ export function createChart(canvas, { emptyNote, captionText, description }) {
     chart,
     render(result, state) {
       plot(chart, result, state);
+      for (const item of legend.querySelectorAll('[data-shows]')) item.hidden = !result.shown[item.dataset.shows];
       emptyNote.hidden = Boolean(result.sweep);
       // One span a line, so a phone's sticky plot can drop the case, which
       // the controls under it show anyway.

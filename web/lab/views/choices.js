@@ -1,7 +1,10 @@
 // The named choices: preset buttons, the selected-model position radios and
 // the reset button, each only if the view shows it. Which one is active is
 // read back from the state, so a slider that leaves a preset also releases
-// its button, and a preset set by a link lights its button up.
+// its button, and a preset set by a link lights its button up. A named
+// position clears the explicit model values (actual-model.js); the reset
+// sets everything back but what is hidden, so it reveals nothing.
+import { releasingExplicit } from '../state/actual-model.js';
 import { INITIAL_STATE } from '../state/quantities.js';
 import { POSITIONS, PRESETS, matchingPosition, matchingPreset, presetParameters, presetSlug } from '../state/presets.js';
 
@@ -26,7 +29,7 @@ export function createChoices({ presetList, positionList, resetButton }, state, 
     radio.type = 'radio';
     radio.name = radioName;
     radio.value = String(index);
-    radio.addEventListener('change', () => state.set(position.at));
+    radio.addEventListener('change', () => state.set(releasingExplicit(position.at)));
     const name = document.createElement('span');
     name.textContent = position.name;
     label.append(radio, name);
@@ -34,7 +37,7 @@ export function createChoices({ presetList, positionList, resetButton }, state, 
     return { position, radio };
   }) : [];
 
-  resetButton?.addEventListener('click', () => state.set(INITIAL_STATE));
+  resetButton?.addEventListener('click', () => state.set({ ...INITIAL_STATE, hide: state.get().hide }));
 
   return {
     sync(current) {

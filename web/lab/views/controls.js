@@ -1,7 +1,9 @@
 // Labelled controls for numeric quantities: a slider and a number box kept in
 // sync (drag for a feel, type for a precise value), the unit, and a slot for
 // the core's message when the value breaks a rule. The sliders' keys and
-// drags go through slider-steps.js.
+// drags go through slider-steps.js. A quantity whose initial value is null
+// (an explicit model value) may be left empty: its box then says what it
+// follows instead.
 import { decimalsOf, fixedText, spoken } from './format.js';
 import { QUANTITIES } from '../state/quantities.js';
 import { fineStep, inputTarget, keyTarget } from './slider-steps.js';
@@ -57,8 +59,12 @@ function buildControl(key, idFor, onInput) {
   box.setAttribute('aria-labelledby', ids.label);
   box.setAttribute('aria-describedby', ids.message);
   // valueAsNumber is NaN for an empty or half-typed box; the state keeps
-  // it, so the band disappears instead of showing the previous value.
-  box.addEventListener('input', () => onInput(key, box.valueAsNumber));
+  // it, so the band disappears instead of showing the previous value. An
+  // optional box left empty (not half typed) holds null.
+  const optional = spec.initial === null;
+  if (optional) box.placeholder = spec.emptyText;
+  const boxValue = () => (optional && box.value === '' && !box.validity.badInput ? null : box.valueAsNumber);
+  box.addEventListener('input', () => onInput(key, boxValue()));
 
   const control = { key, spec, root, slider: null, box, message, inputs: [box], value: NaN };
   if (spec.slider === false) {
@@ -99,7 +105,8 @@ function syncControl(control, state) {
   const { slider, box, spec } = control;
   // Rewriting the box while its text already means this value would move the
   // caret and eat a trailing "0" the student is typing.
-  if (!Object.is(box.valueAsNumber, value)) box.value = Number.isNaN(value) ? '' : String(value);
+  const absent = value === null || Number.isNaN(value);
+  if (!Object.is(box.valueAsNumber, value) && !(value === null && box.value === '')) box.value = absent ? '' : String(value);
   if (!slider) return;
   if (spec.rangeKeys) {
     const [min, max] = spec.rangeKeys.map((key) => state[key]);

@@ -20,6 +20,9 @@ export function fixedText(x, decimals) {
 
 export const sixDecimals = (x) => fixedText(x, 6);
 
+// Six decimals without the zeros that end them: 0.1, 10, -0.25.
+export const trimmedDecimals = (x) => sixDecimals(x).replace(/\.?0+$/, '');
+
 // Number text for a screen reader: some read "-" as "dash", so the sign is a word.
 export const spoken = (text) => (text.startsWith('-') ? `minus ${text.slice(1)}` : text);
 

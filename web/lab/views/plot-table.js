@@ -6,41 +6,73 @@
 // would cost more than the plot, for rows no one reads mid-drag. On screen it
 // follows every step. Either way only cells whose text changed are written.
 // A certified band's ends are printed outward: the table is where a reader
-// finds each point's enclosure, and the caption says so.
+// finds each point's enclosure, and the caption says so. A hidden part
+// (hidden-parts.js) has no column.
 import { sixDecimals } from './format.js';
 
-const COLUMNS = 4;
 const SETTLE_MS = 600;
 const bandWordsFor = (certified) => (certified ? 'the certified band (each end rounded outward)' : 'the band');
 
-// Each row's cells as text: a_des, a_min, a_max, the selected model.
-function rowsFor({ sweep, round }) {
-  if (!sweep) return [];
-  const selected = (i) => (sweep.selected ? sixDecimals(sweep.selected[i]) : '—');
-  return Array.from(sweep.aDes, (x, i) => [sixDecimals(x), ...round.band(sweep.lo[i], sweep.hi[i], 6), selected(i)]);
+// Each group of columns: its headings ([base, subscript] each), the part it
+// belongs to, and its cells' texts at row i (a band point's two ends
+// together, as the core encloses them).
+const COLUMNS = [
+  { headings: [['a', 'des']], texts: ({ sweep }, i) => [sixDecimals(sweep.aDes[i])] },
+  { headings: [['a', 'min'], ['a', 'max']], part: 'band', texts: ({ sweep, round }, i) => round.band(sweep.lo[i], sweep.hi[i], 6) },
+  { headings: [['selected a', '']], part: 'selected', texts: ({ sweep }, i) => [sweep.selected ? sixDecimals(sweep.selected[i]) : '—'] },
+];
+
+const columnsFor = ({ shown }) => COLUMNS.filter(({ part }) => !part || shown[part]);
+
+// What the caption says the table holds.
+function contentsWords({ certified, shown }) {
+  const words = [shown.band && bandWordsFor(certified), shown.selected && 'the selected model'].filter(Boolean);
+  return words.length ? words.join(' and ') : 'the requests only, the rest hidden until you reveal it';
 }
 
-function newRow() {
+function headingRow(columns) {
   const tr = document.createElement('tr');
-  for (let i = 0; i < COLUMNS; i++) tr.append(document.createElement('td'));
+  for (const [base, subscript] of columns.flatMap(({ headings }) => headings)) {
+    const th = document.createElement('th');
+    th.scope = 'col';
+    th.append(base);
+    if (subscript) th.append(Object.assign(document.createElement('sub'), { textContent: subscript }));
+    tr.append(th);
+  }
+  return tr;
+}
+
+function newRow(count) {
+  const tr = document.createElement('tr');
+  for (let i = 0; i < count; i++) tr.append(document.createElement('td'));
   return tr;
 }
 
 export function createPlotTable({ toggle, region, bandWords }) {
+  const head = region.querySelector('thead');
   const body = region.querySelector('tbody');
   const rows = [];
   let latest = {};
+  let columns = [];
   let timer = null;
   let filled = false;
 
   function fill() {
     clearTimeout(timer);
     filled = true;
-    const texts = rowsFor(latest);
-    while (rows.length > texts.length) rows.pop().remove();
-    while (rows.length < texts.length) rows.push(body.appendChild(newRow()));
-    texts.forEach((row, i) => row.forEach((text, j) => {
-      const cell = rows[i].cells[j];
+    const wanted = columnsFor(latest);
+    // Another set of columns: every row is built again.
+    if (wanted.length !== columns.length || wanted.some((column, i) => column !== columns[i])) {
+      columns = wanted;
+      head.replaceChildren(headingRow(columns));
+      rows.splice(0).forEach((row) => row.remove());
+    }
+    const count = latest.sweep ? latest.sweep.aDes.length : 0;
+    while (rows.length > count) rows.pop().remove();
+    const cells = columns.reduce((sum, { headings }) => sum + headings.length, 0);
+    while (rows.length < count) rows.push(body.appendChild(newRow(cells)));
+    rows.forEach((row, i) => columns.flatMap((column) => column.texts(latest, i)).forEach((text, j) => {
+      const cell = row.cells[j];
       if (cell.textContent !== text) cell.textContent = text;
     }));
   }
@@ -61,7 +93,7 @@ export function createPlotTable({ toggle, region, bandWords }) {
     // The lab as it opens is filled at once.
     render(result) {
       latest = result;
-      bandWords.textContent = bandWordsFor(result.certified);
+      bandWords.textContent = contentsWords(result);
       clearTimeout(timer);
       if (!filled || shown()) fill();
       else timer = setTimeout(fill, SETTLE_MS);

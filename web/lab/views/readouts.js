@@ -5,9 +5,11 @@
 // torque and the candidates too): where a value's enclosure fixes its six
 // digits they show once, with a certified mark that gives the enclosure on
 // hover and focus; otherwise the enclosure itself, rounded outward. A note
-// says what that means.
+// says what that means. A hidden group (data-shows names its part,
+// hidden-parts.js) is emptied and hidden, not filled.
 import { UNIT_TEXT } from '../state/quantities.js';
 import { quantityText, rangeText, valueText, withUnit } from './format.js';
+import { boxPhrases } from './model-text.js';
 import { showNote } from './note.js';
 
 const CERTIFIED_NOTE = 'Certified: a value marked ✓ is the exact value for the numbers as typed, to the digits shown; '
@@ -86,12 +88,15 @@ function extremesSentence(candidates) {
 export function createReadouts(root) {
   const readout = (name) => root.querySelector(`[data-readout="${name}"]`);
   const named = ['torque', 'numerator', 'acceleration', 'worst-error', 'selected-j', 'selected-b', 'selected-d',
-    'selected-acceleration', 'selected-error'];
+    'selected-acceleration', 'selected-error', 'selected-inside'];
   const elements = Object.fromEntries(named.map((name) => [name, readout(name)]));
   const cells = [...root.querySelectorAll('[data-candidate]')];
   const boxEnds = [...root.querySelectorAll('[data-box-end]')];
   const extremes = readout('extremes');
   const note = root.querySelector('[data-part="certified-note"]');
+  const outsideNote = root.querySelector('[data-part="outside-note"]');
+  const groups = [...root.querySelectorAll('[data-shows]')];
+  const allHidden = root.querySelector('[data-part="readouts-waiting"]');
 
   function renderBounds(bounds, { round }) {
     const { acceleration, torque } = UNIT_TEXT;
@@ -100,6 +105,9 @@ export function createReadouts(root) {
     show(elements.acceleration, rangeText(bounds.acceleration, bounds.ends?.acceleration, acceleration, round),
       bounds.acceleration);
     show(elements['worst-error'], worstErrorText(bounds, acceleration, round), bounds.worstError);
+  }
+
+  function renderCandidates(bounds, { round }) {
     for (const cell of cells) {
       const [numerator, inertia] = cell.dataset.candidate.split('-');
       const candidate = bounds.candidates.find((c) => c.numerator === numerator && c.inertia === inertia);
@@ -117,25 +125,38 @@ export function createReadouts(root) {
     extremes.replaceChildren(...extremesSentence(bounds.candidates));
   }
 
+  // The selected model: its J, B and d as the core gave or was given them,
+  // and, if the core accepted it, its acceleration and whether it is in the box.
+  function renderSelected({ bounds, model, actual }) {
+    show(elements['selected-j'], plainText(model.j, UNIT_TEXT.inertia), model.j);
+    show(elements['selected-b'], plainText(model.b, UNIT_TEXT.damping), model.b);
+    show(elements['selected-d'], plainText(model.d, UNIT_TEXT.torque), model.d);
+    if (!actual) return;
+    show(elements['selected-acceleration'], plainText(actual.acceleration, UNIT_TEXT.acceleration), actual.acceleration);
+    show(elements['selected-error'], plainText(actual.error, UNIT_TEXT.acceleration), actual.error);
+    // One line for each range the model leaves; the text reads "...; ...".
+    const phrases = boxPhrases(model, actual, bounds.box);
+    show(elements['selected-inside'], { text: '', enclosure: null }, actual.insideBox);
+    elements['selected-inside'].append(...phrases.map((phrase, i) => Object.assign(document.createElement('span'), {
+      textContent: i < phrases.length - 1 ? `${phrase}; ` : phrase,
+    })));
+    outsideNote.hidden = actual.insideBox;
+  }
+
   return {
     render(result) {
-      const { bounds, model, actual } = result;
+      const { bounds, model, shown } = result;
       [...Object.values(elements), ...cells, ...boxEnds].forEach(clear);
       cells.forEach((cell) => delete cell.dataset.attains);
       extremes.textContent = '';
+      outsideNote.hidden = true;
+      for (const group of groups) group.hidden = !shown[group.dataset.shows];
+      allHidden.hidden = groups.some((group) => !group.hidden);
       root.classList.toggle('is-certified', result.certified);
-      showNote(note, certifiedNote(result));
-      if (bounds) renderBounds(bounds, result);
-      if (model) {
-        show(elements['selected-j'], plainText(model.j, UNIT_TEXT.inertia), model.j);
-        show(elements['selected-b'], plainText(model.b, UNIT_TEXT.damping), model.b);
-        show(elements['selected-d'], plainText(model.d, UNIT_TEXT.torque), model.d);
-      }
-      if (actual) {
-        show(elements['selected-acceleration'], plainText(actual.acceleration, UNIT_TEXT.acceleration),
-          actual.acceleration);
-        show(elements['selected-error'], plainText(actual.error, UNIT_TEXT.acceleration), actual.error);
-      }
+      showNote(note, shown.readouts ? certifiedNote(result) : '');
+      if (bounds && shown.readouts) renderBounds(bounds, result);
+      if (bounds && shown.candidates) renderCandidates(bounds, result);
+      if (model && shown.selected) renderSelected(result);
     },
   };
 }

@@ -61,6 +61,8 @@ const LAB = `
         <p class="hint">A fixed relative position in the box: −1 is the lower end of a range, +1 the upper end. Change a half-width and the selected joint moves with the box.</p>
         <div class="position-list" data-part="positions" role="radiogroup" aria-label="Named positions in the box"></div>
         <div class="control-list" data-part="position-controls"></div>
+        <p class="hint" data-part="actual-hint">Or type J, B or d to choose any model, even one outside the box; an empty box follows its position, and a named position clears them.</p>
+        <div class="control-list" data-part="actual-controls"></div>
       </fieldset>
 
       <button type="button" class="reset" data-part="reset">Reset everything</button>
@@ -68,17 +70,21 @@ const LAB = `
 
     <div class="panel figure">
       <h2 class="visually-hidden">The acceleration band over the requested acceleration</h2>
-      <ul class="legend">
-        <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><rect class="swatch-band" x="0.75" y="2" width="26.5" height="10"/></svg><span>allowed band [a<sub>min</sub>, a<sub>max</sub>]</span></li>
+      <div class="waiting" data-part="waiting" hidden>
+        <p data-part="waiting-text"></p>
+        <button type="button" class="reveal" data-part="reveal" data-action="reveal">Reveal</button>
+      </div>
+      <ul class="legend" data-part="legend">
+        <li data-shows="band"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><rect class="swatch-band" x="0.75" y="2" width="26.5" height="10"/></svg><span>allowed band [a<sub>min</sub>, a<sub>max</sub>]</span></li>
         <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-nominal" x1="0" y1="7" x2="28" y2="7"/></svg><span>nominal prediction a = a<sub>des</sub></span></li>
-        <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-selected" x1="0" y1="7" x2="28" y2="7"/><path class="swatch-selected-point" d="M14 2.5 L18.5 7 L14 11.5 L9.5 7 Z"/></svg><span>selected actual model</span></li>
-        <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><circle class="swatch-marker" cx="14" cy="7" r="4.5"/></svg><span>band ends at the current a<sub>des</sub></span></li>
+        <li data-shows="selected"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-selected" x1="0" y1="7" x2="28" y2="7"/><path class="swatch-selected-point" d="M14 2.5 L18.5 7 L14 11.5 L9.5 7 Z"/></svg><span>selected actual model</span></li>
+        <li data-shows="band"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><circle class="swatch-marker" cx="14" cy="7" r="4.5"/></svg><span>band ends at the current a<sub>des</sub></span></li>
       </ul>
       <div class="plot-frame">
         <canvas data-part="plot" role="img" aria-label="Plot of the acceleration band over the requested acceleration" aria-describedby="plot-caption plot-description" aria-details="plot-data"></canvas>
         <p id="plot-empty" class="plot-empty" data-part="plot-empty" hidden>No band: an input breaks a rule of the model (see its message).</p>
       </div>
-      <p id="plot-caption" class="plot-caption" data-part="plot-caption"></p>
+      <p id="plot-caption" class="plot-caption" data-part="plot-caption" tabindex="-1"></p>
       <p id="plot-description" class="visually-hidden" data-part="plot-description"></p>
       <p class="visually-hidden" data-part="announcer" role="status"></p>
       <p class="note is-error" data-part="global-error" role="alert" hidden></p>
@@ -94,7 +100,8 @@ const LAB = `
 
     <div class="panel readouts" data-part="readouts">
       <h2 class="panel-title">At the current request a<sub>des</sub></h2>
-      <div class="readout-group">
+      <p class="hint" data-part="readouts-waiting" hidden>Hidden until you reveal them.</p>
+      <div class="readout-group" data-shows="readouts">
         <dl class="readout-list">
           <div class="readout"><dt>Command torque τ = Ĵ a<sub>des</sub> + B̂ v</dt><dd data-readout="torque"></dd></div>
           <div class="readout"><dt>Numerator range [N<sub>min</sub>, N<sub>max</sub>]</dt><dd data-readout="numerator"></dd></div>
@@ -104,7 +111,7 @@ const LAB = `
         <p class="note certified-note" data-part="certified-note" role="status" hidden></p>
       </div>
 
-      <div class="readout-group">
+      <div class="readout-group" data-shows="selected">
         <h3 class="readout-subtitle">Selected actual model</h3>
         <dl class="readout-list">
           <div class="readout"><dt>Inertia J</dt><dd data-readout="selected-j"></dd></div>
@@ -112,10 +119,12 @@ const LAB = `
           <div class="readout"><dt>Disturbance d</dt><dd data-readout="selected-d"></dd></div>
           <div class="readout is-selected"><dt>Its acceleration a</dt><dd data-readout="selected-acceleration"></dd></div>
           <div class="readout"><dt>Its error a − a<sub>des</sub></dt><dd data-readout="selected-error"></dd></div>
+          <div class="readout is-verdict"><dt>In the box?</dt><dd data-readout="selected-inside"></dd></div>
         </dl>
+        <p class="outside-note" data-part="outside-note" hidden>Such a model violates the assumptions of the bound, so its acceleration does not contradict the band: the band covers only the joints the box allows.</p>
       </div>
 
-      <div class="readout-group candidates-group">
+      <div class="readout-group candidates-group" data-shows="candidates">
         <h3 class="readout-subtitle">The four candidates N/J (rad/s²)</h3>
         <table class="candidates">
           <thead>
@@ -144,9 +153,9 @@ const LAB = `
         <button type="button" class="data-toggle" data-part="data-toggle" aria-controls="plot-data">Show data</button>
         <div id="plot-data" class="table-scroll visually-hidden" data-part="data-table" role="group" aria-labelledby="plot-data-caption">
           <table>
-            <caption id="plot-data-caption">The plotted values, in rad/s²: <span data-part="data-band">the band</span> and the selected model at each requested a<sub>des</sub></caption>
+            <caption id="plot-data-caption">The plotted values, in rad/s², at each requested a<sub>des</sub>: <span data-part="data-band"></span></caption>
             <thead>
-              <tr><th scope="col">a<sub>des</sub></th><th scope="col">a<sub>min</sub></th><th scope="col">a<sub>max</sub></th><th scope="col">selected a</th></tr>
+              <tr></tr>
             </thead>
             <tbody></tbody>
           </table>
