@@ -6,7 +6,7 @@
 import assert from 'node:assert/strict';
 import { copyFile, readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
-import { SCREENSHOTS, core, fixtures, openLab, startLab } from './harness.mjs';
+import { SCREENSHOTS, core, fixtures, openLab, pngPixels, startLab } from './harness.mjs';
 
 let lab;
 before(async () => { lab = await startLab(); });
@@ -64,26 +64,8 @@ for (const colorScheme of ['light', 'dark']) test(`the PNG is the figure on whit
   const { name, path } = await download(page, 'Download PNG');
   assert.equal(name, 'accel-band_default-example.png');
   await copyFile(path, `${SCREENSHOTS}export-figure-${colorScheme}.png`);
-  const png = await readFile(path);
-  assert.deepEqual([...png.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10]);
-  assert.deepEqual([png.readUInt32BE(16), png.readUInt32BE(20)], [1920, 1200]);
-
-  const pixels = await page.evaluate(async (base64) => {
-    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
-    const image = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
-    const canvas = new OffscreenCanvas(image.width, image.height);
-    const context = canvas.getContext('2d');
-    context.drawImage(image, 0, 0);
-    const { data } = context.getImageData(0, 0, image.width, image.height);
-    let transparent = 0;
-    let bandFill = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (data[i + 3] < 255) transparent += 1;
-      // The band's light blue: blue well above red, not dark.
-      if (data[i + 2] > 200 && data[i + 2] - data[i] > 20 && data[i] > 150) bandFill += 1;
-    }
-    return { corner: Array.from(data.subarray(0, 4)), transparent, bandFill };
-  }, png.toString('base64'));
+  const pixels = await pngPixels(page, path);
+  assert.deepEqual(pixels.size, [1920, 1200]);
   assert.deepEqual(pixels.corner, [255, 255, 255, 255]);
   assert.equal(pixels.transparent, 0);
   assert.ok(pixels.bandFill > 50_000, `band pixels: ${pixels.bandFill}`);

@@ -1,19 +1,24 @@
 // The fuzz test's driver, run inside the lab's page (fuzz.test.mjs serves it
 // and the JS API, bundled on its own, from /__fuzz__/). A seeded stream of
 // steps works the lab's real controls through DOM events: slider keys and
-// drags, typed text (garbage too), preset and position clicks, the reset,
-// the certified switch and the toggles. After each step the page must show
-// what a second, independent core (not the lab's, nor its evaluate code) gives
-// for the page's state, or the error that core reports: in certified mode the
+// drags, typed text (garbage too, and into the explicit model's boxes),
+// preset and position clicks, the reset, the certified switch, the toggles,
+// and hiding and revealing parts. After each step the page must show what a
+// second, independent core (not the lab's, nor its evaluate code) gives for
+// the page's state, or the error that core reports: in certified mode the
 // certified bounds and band for the parameters as decimal text, printed by
 // that core's formatter (an exact value's digits where certain, marked, else
-// the enclosure rounded outward).
+// the enclosure rounded outward); and of a hidden part, nothing.
 import { AccelInputError, loadCore } from './api.js';
 
 const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
 const POSITION_KEYS = ['sJ', 'sB', 'sD'];
 const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, 'aFrom', 'aTo'];
 const SLIDER_KEYS = NUMBER_KEYS.filter((key) => key !== 'aFrom' && key !== 'aTo');
+// The selected model's J, B, d given outright: null follows the position.
+const ACTUAL_KEYS = { actualJ: 'j', actualB: 'b', actualD: 'd' };
+const TYPED_KEYS = [...NUMBER_KEYS, ...Object.keys(ACTUAL_KEYS)];
+const PARTS = ['band', 'readouts', 'candidates', 'selected'];
 const SWEEP_POINTS = 201;
 const UNITS = { torque: 'N·m', inertia: 'kg·m²', damping: 'N·m·s/rad', acceleration: 'rad/s²' };
 const KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'PageUp', 'PageDown', 'Home', 'End'];
@@ -42,7 +47,7 @@ const pick = (object, keys) => Object.fromEntries(keys.map((key) => [key, object
 // What the page must show for state, from the independent core. Certified,
 // each parameter goes as its shortest decimal text; the selected model stays plain.
 function expected(core, state) {
-  const nan = NUMBER_KEYS.filter((key) => !Number.isFinite(state[key]));
+  const nan = TYPED_KEYS.filter((key) => (key in ACTUAL_KEYS ? Number.isNaN(state[key]) : !Number.isFinite(state[key])));
   if (nan.length) return { nan, errors: [] };
   const errors = [];
   const attempt = (call) => {
@@ -59,7 +64,9 @@ function expected(core, state) {
     ? { ...Object.fromEntries(PARAMETER_KEYS.map((key) => [key, String(state[key])])), certified: true } : params;
   const bounds = attempt(() => core.bounds(asked));
   if (!bounds) return { nan, errors };
-  const model = attempt(() => core.selectedModel(params, pick(state, POSITION_KEYS)));
+  const atPosition = attempt(() => core.selectedModel(params, pick(state, POSITION_KEYS)));
+  const model = atPosition && Object.fromEntries(Object.entries(ACTUAL_KEYS)
+    .map(([key, component]) => [component, state[key] ?? atPosition[component]]));
   const actual = model && attempt(() => core.actual(params, model));
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
   const sweep = attempt(() => core.sweep(asked, actual ? { ...range, model } : range));
@@ -91,8 +98,11 @@ function printerOf(core, certified) {
   };
 }
 
-// The readouts' [text, data-value, marked] the expected result gives.
-function expectedReadouts({ bounds, model, actual }, print) {
+// The readouts' [text, data-value, marked] the expected result gives; a
+// hidden group shows none of them. Outside the box, the words are checked apart.
+function expectedReadouts({ bounds: all, model: any, actual: response }, print, hide) {
+  const bounds = !hide.includes('readouts') && all;
+  const [model, actual] = hide.includes('selected') ? [] : [any, response];
   const one = (x, u) => [`${six(x)} ${u}`, String(x), false];
   const none = ['—', '', false];
   const bound = (readout) => (bounds ? readout() : none);
@@ -109,6 +119,7 @@ function expectedReadouts({ bounds, model, actual }, print) {
     'selected-d': model ? one(model.d, UNITS.torque) : none,
     'selected-acceleration': actual ? one(actual.acceleration, UNITS.acceleration) : none,
     'selected-error': actual ? one(actual.error, UNITS.acceleration) : none,
+    'selected-inside': actual ? [actual.insideBox ? 'inside the box' : null, String(actual.insideBox), false] : none,
   };
 }
 
@@ -120,16 +131,20 @@ function differences(root, lab, state, want, core) {
   const print = printerOf(core, state.certified);
   const marked = (element) => element.querySelector('.certified-mark') !== null;
   const shown = Object.fromEntries([...root.querySelectorAll('[data-readout]')].map((e) => [e.dataset.readout, e]));
-  for (const [name, [text, value, mark]] of Object.entries(expectedReadouts(want, print))) {
+  const hidden = (part) => state.hide.includes(part);
+  for (const [name, [text, value, mark]] of Object.entries(expectedReadouts(want, print, state.hide))) {
     const element = shown[name];
-    if (element.textContent !== text || element.dataset.value !== value || marked(element) !== mark) {
+    // null: the ranges the model leaves, in words (J = ... is below J_min = ...).
+    const words = text === null ? /^[JBd] = \S+ is (below|above) \S+ = \S+(; [JBd] = \S+ is (below|above) \S+ = \S+)*$/ : null;
+    const wrong = words ? !words.test(element.textContent) : element.textContent !== text;
+    if (wrong || element.dataset.value !== value || marked(element) !== mark) {
       found.push(`${name}: shows "${element.textContent}" (${element.dataset.value}${marked(element) ? ', marked' : ''}), `
         + `the core gives "${text}" (${value}${mark ? ', marked' : ''})`);
     }
   }
   for (const cell of root.querySelectorAll('[data-candidate]')) {
     const [numerator, inertia] = cell.dataset.candidate.split('-');
-    const candidate = want.bounds?.candidates.find((c) => c.numerator === numerator && c.inertia === inertia);
+    const candidate = !hidden('candidates') && want.bounds?.candidates.find((c) => c.numerator === numerator && c.inertia === inertia);
     const attains = candidate ? [candidate.attainsMin && 'min', candidate.attainsMax && 'max'].filter(Boolean).join(' ') : undefined;
     // Certified, a candidate is [lo, hi], whose String() is "lo,hi".
     const [text, mark] = candidate ? print.value(candidate.acceleration) : ['—', false];
@@ -138,8 +153,8 @@ function differences(root, lab, state, want, core) {
       found.push(`candidate ${cell.dataset.candidate}: "${cell.textContent}" ${cell.dataset.value} ${cell.dataset.attains}`);
     }
   }
-  // The note that explains certified mode shows exactly while it is on.
-  if (root.querySelector('[data-part="certified-note"]').hidden === state.certified) found.push('the certified note');
+  // The note that explains certified mode shows exactly while it is on, with the readouts.
+  if (root.querySelector('[data-part="certified-note"]').hidden === (state.certified && !hidden('readouts'))) found.push('the certified note');
   if (root.querySelector('[data-part="certified"] input').checked !== state.certified) found.push('the certified switch');
   // The messages: "Enter a number." beside each empty box, the core's message somewhere in the lab.
   const messages = [...root.querySelectorAll('.control-message, [data-part="global-error"]')].map((e) => e.textContent).join(' ');
@@ -151,7 +166,9 @@ function differences(root, lab, state, want, core) {
   // The plot: the core's sweep, or nothing.
   const sets = Object.fromEntries(lab.chart.data.datasets.map((set) => [set.label, set.data]));
   const { sweep } = want;
-  for (const [label, ys] of [['a_min', sweep?.lo], ['a_max', sweep?.hi], ['nominal a', sweep?.nominal], ['selected a', sweep?.selected]]) {
+  const band = hidden('band') ? {} : sweep;
+  for (const [label, ys] of [['a_min', band?.lo], ['a_max', band?.hi], ['nominal a', sweep?.nominal],
+    ['selected a', hidden('selected') ? undefined : sweep?.selected]]) {
     const data = sets[label];
     if (!sameNumbers(data.map((p) => p.y), ys ? Array.from(ys) : []) || (ys && !sameNumbers(data.map((p) => p.x), Array.from(sweep.aDes)))) {
       found.push(`the plotted ${label} is not the core's sweep`);
@@ -162,12 +179,16 @@ function differences(root, lab, state, want, core) {
   const rows = table.querySelector('tbody').rows;
   if (table.classList.contains('visually-hidden')) { /* checked once the input settles */ } else if (rows.length !== (sweep?.aDes.length ?? 0)) {
     found.push(`the data table has ${rows.length} rows`);
-  } else if (sweep && rows[rows.length - 1].cells[2].textContent !== print.band(sweep.lo.at(-1), sweep.hi.at(-1))[1]) {
+  } else if (sweep && !hidden('band') && rows[rows.length - 1].cells[2].textContent !== print.band(sweep.lo.at(-1), sweep.hi.at(-1))[1]) {
     found.push('the data table\'s last row');
   }
-  // Each input shows the state.
-  for (const key of NUMBER_KEYS) {
+  // Each input shows the state; an explicit model value that is absent, an empty box.
+  for (const key of TYPED_KEYS) {
     const box = root.querySelector(`#lab-${key}-box`);
+    if (state[key] === null) {
+      if (box.value !== '') found.push(`the ${key} box shows "${box.value}", the state holds null`);
+      continue;
+    }
     if (!Object.is(box.valueAsNumber, state[key]) && !(Number.isNaN(state[key]) && box.value === '')) {
       found.push(`the ${key} box shows "${box.value}", the state holds ${state[key]}`);
     }
@@ -222,12 +243,13 @@ export async function createFuzzer(seed, wasmUrl) {
       return [`drag the ${key} slider to ${raw} (→ ${after})`, after >= min && after <= max];
     }],
     [28, () => {
-      const key = choose(NUMBER_KEYS);
+      const key = choose(TYPED_KEYS);
       const roll = next();
       const text = roll < 0.8 ? plausible(key) : roll < 0.9 ? choose(EXTREMES) : choose(GARBAGE);
       const box = el(`#lab-${key}-box`);
       box.value = text;
-      const value = box.valueAsNumber;
+      // An explicit model value's box left empty (a value the box refuses is emptied) holds null.
+      const value = key in ACTUAL_KEYS && box.value === '' ? null : box.valueAsNumber;
       dispatch(box, 'input');
       dispatch(box, 'change');
       return [`type "${text.length > 40 ? `${text.slice(0, 40)}…` : text}" into ${key}`, Object.is(lab.getState()[key], value)];
@@ -250,6 +272,18 @@ export async function createFuzzer(seed, wasmUrl) {
       const before = lab.getState().certified;
       el('[data-part="certified"] input').click();
       return [`switch certified ${before ? 'off' : 'on'}`, lab.getState().certified === !before];
+    }],
+    [5, () => {
+      // Hide some parts through the handle, or reveal them (the button when it shows).
+      const roll = next();
+      const parts = PARTS.filter(() => next() < 0.4);
+      const button = el('[data-action="reveal"]');
+      if (roll < 0.5) lab.hide(parts);
+      else if (roll < 0.8 && !button.closest('[hidden]')) button.click();
+      else lab.reveal();
+      const now = lab.getState().hide;
+      const wanted = roll < 0.5 ? parts : [];
+      return [roll < 0.5 ? `hide ${parts.join(',') || 'nothing'}` : 'reveal', now.join() === wanted.join()];
     }],
     [8, () => {
       const toggle = choose([el('[data-part="data-toggle"]'), el('.keyboard-help summary')]);

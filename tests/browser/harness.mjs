@@ -196,6 +196,31 @@ export function certifiedBounds(params) {
   return core.bounds({ ...texts, certified: true });
 }
 
+// A downloaded PNG at path, decoded in page: its signature checked, its
+// size, its top-left pixel, how many pixels are not opaque and how many have
+// the band's light blue (blue well above red, not dark).
+export async function pngPixels(page, path) {
+  const png = await readFile(path);
+  const signature = [137, 80, 78, 71, 13, 10, 26, 10];
+  if (!signature.every((byte, i) => png[i] === byte)) throw new Error(`${path} is not a PNG`);
+  const counts = await page.evaluate(async (base64) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const image = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const canvas = new OffscreenCanvas(image.width, image.height);
+    const context = canvas.getContext('2d');
+    context.drawImage(image, 0, 0);
+    const { data } = context.getImageData(0, 0, image.width, image.height);
+    let transparent = 0;
+    let bandFill = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3] < 255) transparent += 1;
+      if (data[i + 2] > 200 && data[i + 2] - data[i] > 20 && data[i] > 150) bandFill += 1;
+    }
+    return { corner: Array.from(data.subarray(0, 4)), transparent, bandFill };
+  }, png.toString('base64'));
+  return { size: [png.readUInt32BE(16), png.readUInt32BE(20)], ...counts };
+}
+
 const axeSource = await readFile(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 // axe-core's WCAG 2 A/AA and best-practice rules on the page as it is now,

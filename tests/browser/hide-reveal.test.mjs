@@ -5,9 +5,11 @@
 // them, 'reveal' listeners hear it, hide() holds parts back again, and the
 // link keeps what is hidden. axe finds nothing in either state.
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
+import { copyFile, readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
-import { SCREENSHOTS, axeViolations, core, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import {
+  SCREENSHOTS, axeViolations, core, exactBounds, fixtures, openLab, pngPixels, readouts, startLab,
+} from './harness.mjs';
 
 let lab;
 before(async () => { lab = await startLab(); });
@@ -49,9 +51,17 @@ const everything = (page) => page.evaluate(() => [
   JSON.stringify(window.accelLab.chart.scales.y.ticks.map((tick) => tick.value)),
 ].join('\n'));
 
-async function csvText(page) {
-  const [file] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download CSV' }).click()]);
-  return readFile(await file.path(), 'utf8');
+async function downloaded(page, button) {
+  const [file] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: button }).click()]);
+  return file.path();
+}
+const csvText = async (page) => readFile(await downloaded(page, 'Download CSV'), 'utf8');
+
+// The band's pixels in the downloaded figure; saved as name to look at.
+async function pngBand(page, name) {
+  const path = await downloaded(page, 'Download PNG');
+  await copyFile(path, `${SCREENSHOTS}${name}`);
+  return (await pngPixels(page, path)).bandFill;
 }
 
 // form: 'six' for the page, 'full' for the CSV; range: the sweep's.
@@ -84,6 +94,8 @@ test('hidden parts are not rendered anywhere, and the Reveal button shows them',
   assertParts(csv, hidden, 'CSV', { form: 'full' });
   assert.ok(csv.includes('# hidden until revealed: the band\r\n'), csv.slice(0, 400));
   assert.ok(csv.includes('a_des [rad/s^2],nominal [rad/s^2],selected [rad/s^2]\r\n'));
+  // A few hundred pale pixels are the anti-aliased edges of the dashed request line; a band has 50,000.
+  assert.ok(await pngBand(page, 'hidden-figure.png') < 1_000, 'no band in the figure');
   // A change while hidden is announced without the band.
   await page.focus('#lab-sJ-slider');
   await page.keyboard.press('ArrowLeft');
@@ -105,6 +117,7 @@ test('hidden parts are not rendered anywhere, and the Reveal button shows them',
   assert.ok(after.includes('1.625'), '1.625 after the reveal');
   assertParts(after, [], 'page after the reveal');
   assertParts(await csvText(page), [], 'CSV after the reveal', { form: 'full' });
+  assert.ok(await pngBand(page, 'revealed-figure.png') > 50_000, 'the band in the figure');
   assert.equal(await page.isVisible('[data-part="waiting"]'), false);
   const shown = await readouts(page);
   for (const [name, value] of Object.entries(exactBounds({ ...fixtures.defaults, aDes: -1 }))) assert.equal(shown[name].value, value, name);
