@@ -125,6 +125,20 @@ test('hidden parts are not rendered anywhere, and the Reveal button shows them',
   await page.waitForFunction(() => location.search === '?preset=negative-acceleration');
   assert.deepEqual(await axeViolations(page), [], 'revealed');
   await page.screenshot({ path: `${SCREENSHOTS}revealed.png`, fullPage: true });
+
+  // Hidden again from the handle, after the band was announced: at once, not
+  // at the next pause, neither the live region nor the table (out of sight,
+  // refreshed at pauses) holds a number of the band.
+  await page.focus('#lab-sJ-slider');
+  await page.keyboard.press('ArrowLeft');
+  await page.waitForFunction(() => document.querySelector('[data-part="announcer"]').textContent.includes('Acceleration range'));
+  await page.keyboard.press('ArrowRight');
+  const rehidden = await page.evaluate(() => {
+    window.accelLab.hide(['band', 'readouts', 'candidates']);
+    return document.documentElement.outerHTML;
+  });
+  assertParts(rehidden, hidden, 'hidden again');
+  assert.ok(!rehidden.includes('1.625'), 'no 1.625 once hidden again');
   assert.deepEqual(page.problems, []);
   await page.close();
 });

@@ -57,12 +57,14 @@ export function createPlotTable({ toggle, region, bandWords }) {
   let timer = null;
   let filled = false;
 
+  const otherColumns = (wanted) => wanted.length !== columns.length || wanted.some((column, i) => column !== columns[i]);
+
   function fill() {
     clearTimeout(timer);
     filled = true;
     const wanted = columnsFor(latest);
     // Another set of columns: every row is built again.
-    if (wanted.length !== columns.length || wanted.some((column, i) => column !== columns[i])) {
+    if (otherColumns(wanted)) {
       columns = wanted;
       head.replaceChildren(headingRow(columns));
       rows.splice(0).forEach((row) => row.remove());
@@ -95,7 +97,9 @@ export function createPlotTable({ toggle, region, bandWords }) {
       latest = result;
       bandWords.textContent = contentsWords(result);
       clearTimeout(timer);
-      if (!filled || shown()) fill();
+      // A part hidden (or shown) changes the columns: filled at once, so no
+      // hidden number waits in the table for the input to pause.
+      if (!filled || shown() || otherColumns(columnsFor(result))) fill();
       else timer = setTimeout(fill, SETTLE_MS);
     },
     destroy() {
