@@ -1,0 +1,208 @@
+// Which mistake a wrong answer most likely comes from. Each recogniser asks
+// the core what the answer would be had the student made that mistake (the
+// torque without B̂ v, the box at −v, the other inertia end's quotient ...)
+// and compares: nothing here is a canned answer, so the same recognisers
+// work for the exercises and for any practice numbers. An answer is
+// explained by the first recogniser that matches it; a wrong answer none
+// explains gets how far off it is.
+import { shortText as s } from './number-text.js';
+import { isClose } from './tolerance.js';
+
+// The answers an exercise can ask for, as the lesson writes them.
+export const ANSWER_SYMBOLS = { torque: 'τ', aMin: 'a_min', aMax: 'a_max', worstError: 'the worst error' };
+
+const BOX_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax'];
+const box = (params) => Object.fromEntries(BOX_KEYS.map((key) => [key, params[key]]));
+
+// The answers the core gives for params: what the student is asked for.
+export function exerciseTruth(core, params) {
+  const bounds = core.bounds(params);
+  const [aMin, aMax] = bounds.acceleration;
+  return { torque: bounds.torque, aMin, aMax, worstError: bounds.worstError, bounds };
+}
+
+// The acceleration range for the box at speed v under an applied torque.
+const rangeFor = (core, params, v, torque) => core.bounds({ ...box(params), v, torque }).acceleration;
+
+// A mistaken value counts only where it differs from the right one;
+// otherwise that "mistake" gives the right answer and is no mistake here.
+const differs = (mistaken, right) => !isClose(mistaken, right);
+const gave = (answers, key, value) => answers[key] !== undefined && isClose(answers[key], value);
+const gaveRange = (answers, [lo, hi]) => gave(answers, 'aMin', lo) && gave(answers, 'aMax', hi);
+const rangeDiffers = (range, truth) => differs(range[0], truth.aMin) || differs(range[1], truth.aMax);
+
+// τ = Ĵ a_des without + B̂ v. The core's torque at v = 0 is exactly Ĵ a_des.
+function dampingForgotten(core, params, answers, truth) {
+  const findings = [];
+  const torque = core.bounds({ ...params, v: 0 }).torque;
+  if (!differs(torque, truth.torque)) return findings;
+  if (gave(answers, 'torque', torque)) {
+    findings.push({
+      kind: 'damping-forgotten',
+      keys: ['torque'],
+      text: `τ = ${s(answers.torque)} is Ĵ a_des alone. The command also compensates nominal damping: `
+        + `τ = Ĵ a_des + B̂ v, and B̂ v is not zero at v = ${s(params.v)}.`,
+    });
+  }
+  const range = rangeFor(core, params, params.v, torque);
+  if (rangeDiffers(range, truth) && gaveRange(answers, range)) {
+    findings.push({
+      kind: 'damping-forgotten',
+      keys: ['aMin', 'aMax'],
+      text: `Your a_min and a_max are the range for τ = Ĵ a_des = ${s(torque)}, without B̂ v; with the full τ they change.`,
+    });
+  }
+  return findings;
+}
+
+// v taken as |v| (or its sign flipped) in τ, in −B v, or in both.
+function velocitySignDropped(core, params, answers, truth) {
+  const findings = [];
+  const { v } = params;
+  if (v === 0) return findings;
+  const flipped = core.bounds({ ...params, v: -v });
+  if (differs(flipped.torque, truth.torque) && gave(answers, 'torque', flipped.torque)) {
+    findings.push({
+      kind: 'velocity-sign',
+      keys: ['torque'],
+      text: `τ = ${s(answers.torque)} is what v = ${s(-v)} would give. Here v = ${s(v)}, so B̂ v is ${v < 0 ? 'negative' : 'positive'}.`,
+    });
+  }
+  const ranges = [
+    flipped.acceleration,
+    rangeFor(core, params, v, flipped.torque),
+    rangeFor(core, params, -v, truth.torque),
+  ];
+  if (ranges.some((range) => rangeDiffers(range, truth) && gaveRange(answers, range))) {
+    findings.push({
+      kind: 'velocity-sign',
+      keys: ['aMin', 'aMax'],
+      text: `Your range uses v = ${s(-v)} (in τ or in −B v) where v = ${s(v)}. Keep the sign of v: `
+        + 'with v < 0, larger damping makes the numerator larger.',
+    });
+  }
+  return findings;
+}
+
+// The rule "N_min/J_max, N_max/J_min", right for nonnegative numerators,
+// applied to a negative one.
+function otherInertiaEnd(core, params, answers, truth) {
+  const { numerator, candidates } = truth.bounds;
+  const quotient = (n, j) => candidates.find((c) => c.numerator === n && c.inertia === j).acceleration;
+  const findings = [];
+  const lower = quotient('min', 'max');
+  if (numerator[0] < 0 && differs(lower, truth.aMin) && gave(answers, 'aMin', lower)) {
+    findings.push({
+      kind: 'other-inertia-end',
+      keys: ['aMin'],
+      text: `a_min = ${s(answers.aMin)} is N_min/J_max. N_min = ${s(numerator[0])} is negative, so the larger inertia `
+        + 'gives the smaller magnitude: N_min/J_max is not the most negative quotient. Compare all four.',
+    });
+  }
+  const upper = quotient('max', 'min');
+  if (numerator[1] < 0 && differs(upper, truth.aMax) && gave(answers, 'aMax', upper)) {
+    findings.push({
+      kind: 'other-inertia-end',
+      keys: ['aMax'],
+      text: `a_max = ${s(answers.aMax)} is N_max/J_min. N_max = ${s(numerator[1])} is negative, so dividing by the `
+        + 'smaller inertia makes it more negative, not larger. Compare all four quotients.',
+    });
+  }
+  return findings;
+}
+
+function endsSwapped(core, params, answers, truth) {
+  if (!differs(truth.aMin, truth.aMax) || !gaveRange(answers, [truth.aMax, truth.aMin])) return [];
+  return [{
+    kind: 'ends-swapped',
+    keys: ['aMin', 'aMax'],
+    text: 'Your a_min and a_max are swapped: a_min is the lower end, the most negative acceleration the box allows.',
+  }];
+}
+
+// A range taken to be centred on a_des: one end mirrored from the other, or
+// the worst error taken as half the width.
+function symmetricAssumed(core, params, answers, truth) {
+  const { aDes } = params;
+  const findings = [];
+  const mirrored = { aMin: 2 * aDes - truth.aMax, aMax: 2 * aDes - truth.aMin };
+  for (const [key, other] of [['aMin', 'a_max'], ['aMax', 'a_min']]) {
+    if (differs(mirrored[key], truth[key]) && gave(answers, key, mirrored[key])) {
+      findings.push({
+        kind: 'symmetric-range',
+        keys: [key],
+        text: `${ANSWER_SYMBOLS[key]} = ${s(answers[key])} mirrors ${other} about a_des = ${s(aDes)}. The range need not be `
+          + 'symmetric about a_des: find each end from its own quotient.',
+      });
+    }
+  }
+  const halfWidth = (truth.aMax - truth.aMin) / 2;
+  if (differs(halfWidth, truth.worstError) && gave(answers, 'worstError', halfWidth)) {
+    findings.push({
+      kind: 'symmetric-range',
+      keys: ['worstError'],
+      text: `${s(answers.worstError)} is half the width of the range. The worst error is the larger of |a_min − a_des| `
+        + 'and |a_max − a_des|; the two are equal only when the range is centred on a_des.',
+    });
+  }
+  return findings;
+}
+
+// The worst error from the nearer end, or from the student's own range.
+function worstErrorSlips(core, params, answers, truth) {
+  if (answers.worstError === undefined) return [];
+  const { aDes } = params;
+  const nearer = Math.min(Math.abs(truth.aMin - aDes), Math.abs(truth.aMax - aDes));
+  if (differs(nearer, truth.worstError) && gave(answers, 'worstError', nearer)) {
+    return [{
+      kind: 'nearer-end',
+      keys: ['worstError'],
+      text: `${s(answers.worstError)} is the distance to the nearer end. The worst error is the larger of |a_min − a_des| and |a_max − a_des|.`,
+    }];
+  }
+  if (answers.aMin === undefined || answers.aMax === undefined) return [];
+  const fromOwnRange = Math.max(Math.abs(answers.aMin - aDes), Math.abs(answers.aMax - aDes));
+  if (rangeDiffers([answers.aMin, answers.aMax], truth) && gave(answers, 'worstError', fromOwnRange)) {
+    return [{
+      kind: 'follows-from-range',
+      keys: ['worstError'],
+      text: 'Your worst error follows correctly from your a_min and a_max: put those right and it will be too.',
+    }];
+  }
+  return [];
+}
+
+const RECOGNISERS = [dampingForgotten, velocitySignDropped, otherInertiaEnd, endsSwapped, symmetricAssumed, worstErrorSlips];
+
+function offBy(key, answer, right) {
+  const difference = answer - right;
+  const percent = right === 0 ? '' : ` (${Math.abs((100 * difference) / right).toFixed(1)} %)`;
+  return {
+    kind: 'off',
+    keys: [key],
+    text: `${ANSWER_SYMBOLS[key]} is too ${difference > 0 ? 'high' : 'low'} by ${s(Math.abs(difference))}${percent}.`,
+  };
+}
+
+/**
+ * answers: { key: number } for the keys asked; wrong: the keys that are not
+ * within tolerance. Returns the findings, in order, each { kind, keys, text };
+ * every wrong key is in exactly one.
+ */
+export function recogniseMistakes(core, params, answers, truth, wrong) {
+  const unexplained = new Set(wrong);
+  const findings = [];
+  for (const recognise of RECOGNISERS) {
+    for (const finding of recognise(core, params, answers, truth)) {
+      // Each wrong answer is explained once, by the first finding that
+      // names it; a finding is about the wrong answers it names, and says
+      // nothing if it names none left.
+      const keys = finding.keys.filter((key) => unexplained.has(key));
+      if (keys.length === 0) continue;
+      keys.forEach((key) => unexplained.delete(key));
+      findings.push({ ...finding, keys });
+    }
+  }
+  for (const key of wrong.filter((k) => unexplained.has(k))) findings.push(offBy(key, answers[key], truth[key]));
+  return findings;
+}
