@@ -13,7 +13,7 @@ const BOOLEANS = new Map([['1', true], ['true', true], ['0', false], ['false', f
 
 // Link text is shown back in the notes; a pasted essay should not be, nor
 // invisible characters that could reorder the note's text.
-function quoted(text) {
+export function quoted(text) {
   const short = text.length > 40 ? `${text.slice(0, 40)}…` : text;
   return `"${short.replace(/[\p{Cc}\p{Cf}]/gu, '\uFFFD')}"`;
 }

@@ -180,7 +180,8 @@ function offBy(key, answer, right) {
   return {
     kind: 'off',
     keys: [key],
-    text: `${ANSWER_SYMBOLS[key]} is too ${difference > 0 ? 'high' : 'low'} by ${s(Math.abs(difference))}${percent}.`,
+    text: `${key === 'worstError' ? 'The worst error' : ANSWER_SYMBOLS[key]} is too ${difference > 0 ? 'high' : 'low'} `
+      + `by ${s(Math.abs(difference))}${percent}.`,
   };
 }
 

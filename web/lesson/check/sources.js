@@ -1,0 +1,31 @@
+// The sorting task: each example's kind of error, and what each kind changes
+// in J a = τ − B v + d. Feedback after a check says, for every example, what
+// it changes; the kinds are named in the page's select lists.
+export const KINDS = {
+  parameter: { name: 'Parameter uncertainty', changes: 'a coefficient inside the equation (J or B) differs from its estimate' },
+  disturbance: { name: 'Physical disturbance', changes: 'a real torque acts on the joint: the d in J a = τ − B v + d' },
+  measurement: { name: 'Measurement noise', changes: 'the controller is told a wrong v (and so sends a wrong τ); the joint itself is unchanged' },
+  missing: { name: 'Missing physics', changes: 'the equation lacks an effect or a state; no choice of J, B or d inside it fits' },
+};
+
+export const EXAMPLES = {
+  push: { kind: 'disturbance', why: 'A push is a torque from outside that really acts on the joint.' },
+  sensor: { kind: 'measurement', why: 'The joint moves as before; only the reported speed is off.' },
+  belt: { kind: 'missing', why: 'A stretching belt stores energy and adds a state a single rigid inertia cannot show.' },
+  inertia: { kind: 'parameter', why: 'J is in the equation; only its value is off.' },
+  friction: { kind: 'missing', why: 'Holding still until a threshold is not viscous damping: it needs a friction rule the equation lacks.' },
+  grease: { kind: 'parameter', why: 'The damping is still viscous, −B v; its coefficient B changes.' },
+};
+
+// answers: { example: kind or '' }. Returns { errors } if any is unsorted,
+// else { correct, items: { example: { right, text } } }.
+export function gradeSorting(answers) {
+  const unsorted = Object.keys(EXAMPLES).filter((name) => !KINDS[answers[name]]);
+  if (unsorted.length > 0) return { errors: Object.fromEntries(unsorted.map((name) => [name, 'Choose a kind.'])) };
+  const items = Object.fromEntries(Object.entries(EXAMPLES).map(([name, { kind, why }]) => {
+    const right = answers[name] === kind;
+    const verdict = right ? `Right: ${KINDS[kind].name.toLowerCase()}.` : `Not ${KINDS[answers[name]].name.toLowerCase()}: this is ${KINDS[kind].name.toLowerCase()}.`;
+    return [name, { right, text: `${verdict} ${why} It changes this: ${KINDS[kind].changes}.` }];
+  }));
+  return { correct: Object.values(items).every((item) => item.right), items };
+}

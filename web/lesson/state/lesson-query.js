@@ -1,0 +1,41 @@
+// The lesson's link: which task to open and how. Like the lab's links it
+// never fails: what it cannot use is left out with a note.
+//   step=NAME      a comparison (negative-acceleration, ..., outside-box): set up and scrolled to
+//   exercise=NAME  sources, 1, 2 or practice: scrolled to
+//   embed=1        only that task (and the lab it drives), for an iframe
+//   practice=1     open the practice exercise, with seed=N its numbers
+//   page=lesson    the single file's lesson mode (accel-lab.html?page=lesson)
+import { quoted } from '../../lab/state/url.js';
+import { STEP_NAMES } from '../check/comparisons.js';
+import { readSeed } from '../check/practice.js';
+
+export const EXERCISE_NAMES = ['sources', '1', '2', 'practice'];
+const SWITCHES = ['embed', 'practice'];
+const BOOLEANS = new Map([['1', true], ['true', true], ['0', false], ['false', false]]);
+
+export function readLessonQuery(search) {
+  const options = { embed: false, practice: false };
+  const notes = [];
+  for (const [key, text] of new URLSearchParams(search)) {
+    if (key === 'step' && STEP_NAMES.includes(text)) options.step = text;
+    else if (key === 'exercise' && EXERCISE_NAMES.includes(text)) options.exercise = text;
+    else if (key === 'seed' && readSeed(text) !== undefined) options.seed = readSeed(text);
+    else if (SWITCHES.includes(key) && BOOLEANS.has(text)) options[key] = BOOLEANS.get(text);
+    else if (key === 'page' && text === 'lesson') continue;
+    else if (['step', 'exercise', 'seed', 'page', ...SWITCHES].includes(key)) notes.push(`${key}=${quoted(text)} is not one of its values`);
+    else notes.push(`unknown parameter ${quoted(key)}`);
+  }
+  if (options.step && options.exercise) {
+    notes.push('step and exercise are both given; the step is used');
+    delete options.exercise;
+  }
+  if (options.practice || options.seed !== undefined) options.exercise ??= options.step ? undefined : 'practice';
+  return { options, notes };
+}
+
+// The task a link opens alone in embed mode, as [attribute, value], or null.
+export function embeddedTask({ embed, step, exercise }) {
+  if (!embed) return null;
+  if (step) return ['data-step', step];
+  return exercise ? ['data-exercise', exercise] : null;
+}

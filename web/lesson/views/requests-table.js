@@ -1,0 +1,55 @@
+// The three-requests table: the case's box and speed at the requests of the
+// lab's first three presets (the lesson's +1, −1 and 0). The rows of the
+// negative and the zero request are the answers of two comparisons, so they
+// are only written once the student has made that prediction: before, the
+// row says where to predict, and its numbers are nowhere on the page.
+import { AccelInputError } from '../../api/index.mjs';
+import { findPreset, presetParameters } from '../../lab/state/presets.js';
+import { sixDecimals } from '../../lab/views/format.js';
+import { shortText as s } from '../check/number-text.js';
+
+const ROWS = [
+  { preset: 'default-example' },
+  { preset: 'negative-acceleration', step: 'negative-acceleration', title: 'Comparison 1' },
+  { preset: 'zero-acceleration-command', step: 'zero-acceleration-command', title: 'Comparison 2' },
+].map((row) => ({ ...row, aDes: presetParameters(findPreset(row.preset)).aDes }));
+
+const interval = ([lo, hi], text) => `[${text(lo)}, ${text(hi)}]`;
+
+function cells(row, texts) {
+  const head = document.createElement('th');
+  head.scope = 'row';
+  head.textContent = texts[0];
+  row.append(head, ...texts.slice(1).map((text) => Object.assign(document.createElement('td'), { textContent: text })));
+}
+
+export function createRequestsTable(table, core) {
+  const body = table.querySelector('tbody');
+  return {
+    render(params, predicted) {
+      const rows = ROWS.map((spec) => {
+        const row = document.createElement('tr');
+        const request = `${spec.aDes > 0 ? '+' : ''}${s(spec.aDes)}`;
+        if (spec.step && !predicted(spec.step)) {
+          row.className = 'waiting';
+          cells(row, [request]);
+          const cell = document.createElement('td');
+          cell.colSpan = 4;
+          const link = Object.assign(document.createElement('a'), { href: `#${spec.step}`, textContent: spec.title });
+          cell.append('Predict it first in ', link, ', below.');
+          row.append(cell);
+          return row;
+        }
+        try {
+          const b = core.bounds({ ...params, aDes: spec.aDes });
+          cells(row, [request, s(b.torque), interval(b.numerator, s), interval(b.acceleration, sixDecimals), sixDecimals(b.worstError)]);
+        } catch (error) {
+          if (!(error instanceof AccelInputError)) throw error;
+          cells(row, [request, '—', '—', '—', '—']);
+        }
+        return row;
+      });
+      body.replaceChildren(...rows);
+    },
+  };
+}

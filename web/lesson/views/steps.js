@@ -1,0 +1,141 @@
+// The guided comparisons ([data-step]): each sets up the one lab on the page
+// and asks for a prediction. Setting up hides the lab's band, readouts,
+// candidates and selected model first, then sets its state, so the answer
+// is never drawn; the lab moves under the step, so the band appears beside
+// the question. The check grades the prediction (comparisons.js), reveals
+// the lab and says why, pointing at the band.
+import { COMPARISONS, gradeComparison } from '../check/comparisons.js';
+import { shortText as s } from '../check/number-text.js';
+import { showMath } from './math-text.js';
+
+export const HIDDEN_PARTS = ['band', 'readouts', 'candidates', 'selected'];
+const WAITING = 'The lab under this comparison is set up. It holds back the band and its numbers until you check your prediction.';
+
+function readAnswers(element) {
+  const answers = {};
+  for (const input of element.querySelectorAll('[data-answer]')) {
+    if (input.type === 'radio') answers[input.dataset.answer] ??= '';
+    if (input.type !== 'radio' || input.checked) answers[input.dataset.answer] = input.value;
+  }
+  return answers;
+}
+
+/**
+ * root: where the steps are. lab: the mounted lab's handle and labElement
+ * the element it is mounted in (moved from slot to slot). onPending(name)
+ * when the step waiting for a prediction changes (null: none); onInput and
+ * onCheck(name, result, answers) for progress and messages.
+ */
+export function createSteps(root, { core, lab, labElement, onPending, onInput, onCheck }) {
+  let pending = null;
+  const setPending = (name) => {
+    pending = name;
+    for (const step of steps) step.status.textContent = step.name === name ? WAITING : '';
+    onPending(name);
+  };
+
+  // Hidden first, then the state: the lab never draws the step's answer.
+  function setUpLab(step) {
+    lab.hide(HIDDEN_PARTS);
+    lab.setState(step.comparison.setup);
+    step.slot.append(labElement);
+  }
+
+  function build(element) {
+    const name = element.dataset.step;
+    const comparison = COMPARISONS[name];
+    const values = { ...comparison.params, ...comparison.setup };
+    for (const span of element.querySelectorAll('[data-setup]')) span.textContent = s(values[span.dataset.setup]);
+    const setup = element.querySelector('[data-action="setup"]');
+    const status = Object.assign(document.createElement('p'), { className: 'step-status' });
+    status.setAttribute('role', 'status');
+    setup.after(status);
+    const step = {
+      name, element, comparison, status, feedback: element.querySelector('[data-feedback]'), slot: element.querySelector('[data-lab-slot]'),
+    };
+    setup.addEventListener('click', () => {
+      setUpLab(step);
+      setPending(name);
+    });
+    element.querySelector('[data-check]').addEventListener('click', () => check(step));
+    for (const input of element.querySelectorAll('[data-answer]')) input.addEventListener('input', () => onInput(name, readAnswers(element)));
+    element.querySelector('input[type="text"][data-answer]')?.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter') check(step);
+    });
+    return step;
+  }
+
+  function showErrors(step, errors) {
+    for (const [key, message] of Object.entries(errors)) {
+      const error = step.element.querySelector(`[data-answer-error="${key}"]`);
+      if (error) error.textContent = message;
+    }
+    step.feedback.textContent = `Nothing was checked yet: ${Object.values(errors)[0]}`;
+  }
+
+  function clearResult(step) {
+    for (const error of step.element.querySelectorAll('[data-answer-error]')) error.textContent = '';
+    step.feedback.replaceChildren();
+    delete step.feedback.dataset.correct;
+    step.element.removeAttribute('data-state');
+  }
+
+  function showResult(step, result) {
+    showMath(step.feedback, result.text);
+    step.feedback.dataset.correct = String(result.correct);
+    step.element.dataset.state = 'checked';
+  }
+
+  function check(step) {
+    clearResult(step);
+    const answers = readAnswers(step.element);
+    const result = gradeComparison(core, step.name, answers);
+    if (result.errors) {
+      showErrors(step, result.errors);
+      return;
+    }
+    if (pending !== step.name) setUpLab(step);
+    lab.reveal();
+    setPending(null);
+    showResult(step, result);
+    onCheck(step.name, result, answers);
+  }
+
+  const steps = [...root.querySelectorAll('[data-step]')].map(build);
+  // The lab's own Reveal button ends the wait, prediction or not.
+  lab.on('reveal', () => {
+    if (pending) setPending(null);
+  });
+
+  return {
+    pending: () => pending,
+    setUp(name) {
+      const step = steps.find((candidate) => candidate.name === name);
+      setUpLab(step);
+      setPending(name);
+    },
+    // A saved record: answers back; a checked step shows its feedback again
+    // (graded anew by the core; the lab is left as it is).
+    restore(name, record) {
+      const step = steps.find((candidate) => candidate.name === name);
+      if (!step) return;
+      for (const input of step.element.querySelectorAll('[data-answer]')) {
+        const saved = record.answers[input.dataset.answer] ?? '';
+        if (input.type === 'radio') input.checked = input.value === saved;
+        else input.value = saved;
+      }
+      clearResult(step);
+      if (!record.checked) return;
+      const result = gradeComparison(core, name, record.answers);
+      if (!result.errors) showResult(step, result);
+    },
+    // Start over: every step unanswered, the lab back home, hidden, at the lesson's case.
+    reset(home, initialState) {
+      for (const step of steps) this.restore(step.name, { answers: {}, checked: false });
+      lab.hide(HIDDEN_PARTS);
+      lab.setState(initialState);
+      home.append(labElement);
+      setPending(null);
+    },
+  };
+}
