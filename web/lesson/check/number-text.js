@@ -1,8 +1,10 @@
-// Numbers in the lesson's sentences: at most six decimals, trailing zeros
-// dropped (-1.25, 0.833333, 10), and the minus sign the text uses (−).
-// Readouts keep the lab's fixed six decimals; prose reads better short.
+// Numbers in the lesson's sentences, with the minus sign the text uses (−):
+// short, at most six decimals with trailing zeros dropped (−1.25, 0.833333,
+// 10), or, for the results the lab reads out, its fixed six (−1.250000).
+import { sixDecimals } from '../../lab/views/format.js';
+
+export const sixText = (x) => sixDecimals(x).replace('-', '−');
+
 export function shortText(x) {
-  const text = x.toFixed(6).replace(/\.?0+$/, '');
-  if (text === '-0') return '0';
-  return text.replace('-', '−');
+  return sixText(x).replace(/\.?0+$/, '');
 }

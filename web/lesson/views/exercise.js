@@ -120,14 +120,15 @@ export function createExercise(element, core, exercise, { onInput, onCheck }) {
     const verdict = document.createElement('p');
     verdict.className = 'verdict';
     if (result.correct) showMath(verdict, `Every number is right. ${endsSentence(result.truth.bounds)}`);
-    else if (rightKeys.length > 0) showMath(verdict, `Right so far: ${rightKeys.map((key) => ANSWER_SYMBOLS[key]).join(', ')}.`);
+    else if (rightKeys.length > 0) showMath(verdict, `Not yet. Right so far: ${rightKeys.map((key) => ANSWER_SYMBOLS[key]).join(', ')}.`);
+    else verdict.textContent = 'Not yet: no number is right so far.';
     const list = document.createElement('ul');
     for (const finding of result.findings) {
       const item = document.createElement('li');
       showMath(item, finding.text);
       list.append(item);
     }
-    feedback.replaceChildren(...(verdict.textContent ? [verdict] : []), ...(result.findings.length ? [list] : []));
+    feedback.replaceChildren(verdict, ...(result.findings.length ? [list] : []));
     let correct = result.correct;
     if (exercise.choice) {
       const { right, paragraph } = choiceResult(typed[exercise.choice]);

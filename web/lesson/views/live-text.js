@@ -3,9 +3,8 @@
 // inputs as entered and everything else as the core computed it. Nothing is
 // computed here. A case the core refuses blanks the numbers and says why.
 import { AccelInputError } from '../../api/index.mjs';
-import { sixDecimals } from '../../lab/views/format.js';
 import { INTERIOR } from '../check/comparisons.js';
-import { shortText as s } from '../check/number-text.js';
+import { shortText as s, sixText } from '../check/number-text.js';
 import { extremeQuotients } from '../check/quotients.js';
 import { showMath } from './math-text.js';
 
@@ -31,18 +30,18 @@ function liveValues(core, params) {
     torque: s(bounds.torque),
     nMin: s(bounds.numerator[0]),
     nMax: s(bounds.numerator[1]),
-    aMin: sixDecimals(bounds.acceleration[0]),
-    aMax: sixDecimals(bounds.acceleration[1]),
+    aMin: sixText(bounds.acceleration[0]),
+    aMax: sixText(bounds.acceleration[1]),
     'attains-min': `from ${extremeQuotients(bounds, 'min')}`,
     'attains-max': `from ${extremeQuotients(bounds, 'max')}`,
     'nominal-acceleration': s(nominal.acceleration),
     'example-j': s(example.j),
     'example-b': s(example.b),
     'example-d': s(example.d),
-    'example-acceleration': sixDecimals(exampleResponse.acceleration),
-    'example-error': sixDecimals(exampleResponse.error),
+    'example-acceleration': sixText(exampleResponse.acceleration),
+    'example-error': sixText(exampleResponse.error),
   };
-  for (const c of bounds.candidates) values[`quotient-${c.numerator}-${c.inertia}`] = sixDecimals(c.acceleration);
+  for (const c of bounds.candidates) values[`quotient-${c.numerator}-${c.inertia}`] = sixText(c.acceleration);
   return { values, bounds };
 }
 

@@ -5,8 +5,7 @@
 // row says where to predict, and its numbers are nowhere on the page.
 import { AccelInputError } from '../../api/index.mjs';
 import { findPreset, presetParameters } from '../../lab/state/presets.js';
-import { sixDecimals } from '../../lab/views/format.js';
-import { shortText as s } from '../check/number-text.js';
+import { shortText as s, sixText } from '../check/number-text.js';
 
 const ROWS = [
   { preset: 'default-example' },
@@ -42,7 +41,7 @@ export function createRequestsTable(table, core) {
         }
         try {
           const b = core.bounds({ ...params, aDes: spec.aDes });
-          cells(row, [request, s(b.torque), interval(b.numerator, s), interval(b.acceleration, sixDecimals), sixDecimals(b.worstError)]);
+          cells(row, [request, s(b.torque), interval(b.numerator, s), interval(b.acceleration, sixText), sixText(b.worstError)]);
         } catch (error) {
           if (!(error instanceof AccelInputError)) throw error;
           cells(row, [request, '—', '—', '—', '—']);
