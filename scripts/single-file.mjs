@@ -1,7 +1,9 @@
 // The single file: the lab's page (public/index.html) as one HTML file with
 // everything inside it — the bundle (page modules, Chart.js, the JS API and
 // the core's bytes), the stylesheets and the icon — so that, opened straight
-// from disk, it loads nothing. Its Content-Security-Policy meta tag allows
+// from disk, it loads nothing. The lesson (public/lesson.html) rides along
+// as a second mode: its body in a <template>, shown by ?page=lesson
+// (web/lab/entry/single-file.js), its styles inline beside the lab's. Its Content-Security-Policy meta tag allows
 // exactly its inline script and styles by their sha256 hashes: the same strict
 // policy as the served page, with no 'unsafe-inline' and no 'unsafe-eval'.
 import { build } from 'esbuild';
@@ -28,12 +30,26 @@ function checkInlinable(text, tag) {
   return text;
 }
 
+const fail = (message) => { throw new Error(`single-file: ${message}`); };
+
 // Replaces every match of pattern (at least one) with what make returns.
 // A function, because the minified code is full of "$&"-like sequences a
 // replacement string would expand.
 function replaceTags(html, pattern, make) {
   if (!pattern.test(html)) throw new Error(`single-file: public/index.html has no ${pattern}`);
   return html.replace(new RegExp(pattern, 'g'), make);
+}
+
+// The lesson's body and title in a template at the end of the lab's body,
+// its stylesheet linked beside the lab's (and so inlined with them), and the
+// links between the two pages pointed at the file's two modes.
+function withLesson(html, lesson) {
+  const [, title] = lesson.match(/<title>([^<]*)<\/title>/) ?? fail('lesson.html has no <title>');
+  const [, body] = lesson.match(/<body>([\s\S]*)<\/body>/) ?? fail('lesson.html has no <body>');
+  const template = `<template id="lesson-page" data-title="${title}">${body}</template>\n`;
+  let out = replaceTags(html, /<\/body>/, (tag) => `${template}${tag}`);
+  out = replaceTags(out, /<link rel="stylesheet" href="lab\.css">/, (tag) => `${tag}\n  <link rel="stylesheet" href="lesson.css">`);
+  return replaceTags(out, /href="lesson\.html"/, () => 'href="?page=lesson"');
 }
 
 export async function buildSingleFile(root, outFile) {
@@ -48,6 +64,7 @@ export async function buildSingleFile(root, outFile) {
   const styles = [];
   let html = await publicFile('index.html');
 
+  html = withLesson(html, await publicFile('lesson.html'));
   html = replaceTags(html, /<link rel="stylesheet" href="([\w.-]+)">/, (_tag, name) => {
     styles.push(name);
     return `<style data-file="${name}"></style>`;
