@@ -41,7 +41,8 @@ export async function startLab({ args = [] } = {}) {
   };
 }
 
-// The host's script: the README's snippet, plus a record of what arrived.
+// The host's script: the docs' snippet, plus a record of what arrived: the
+// heights, the lesson's attempts, and anything else.
 const HOST_JS = `
 const params = new URLSearchParams(location.search);
 const frame = document.createElement('iframe');
@@ -52,10 +53,19 @@ frame.style.width = params.get('width') + 'px';
 frame.style.height = params.get('height') + 'px';
 document.body.append(frame);
 window.heights = [];
+window.attempts = [];
+window.otherMessages = [];
 addEventListener('message', (event) => {
   const message = event.data;
   if (event.source !== frame.contentWindow) return;
-  if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) return;
+  if (message?.type === 'accel-lab:attempt' && message.version === 1) {
+    window.attempts.push({ message, origin: event.origin });
+    return;
+  }
+  if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) {
+    window.otherMessages.push(message);
+    return;
+  }
   window.heights.push({ message, origin: event.origin });
   if (params.has('fit')) frame.style.height = message.height + 'px';
 });
