@@ -26,6 +26,13 @@ const OPERATORS = '+-*/()';
 class AnswerError extends Error {}
 const fail = (message) => { throw new AnswerError(message); };
 
+const APPLY = {
+  '+': (a, b) => a + b,
+  '-': (a, b) => a - b,
+  '*': (a, b) => a * b,
+  '/': (a, b) => (b === 0 ? fail('Division by zero.') : a / b),
+};
+
 function tokenize(text) {
   const tokens = [];
   let i = 0;
@@ -86,28 +93,18 @@ function parseTokens(tokens) {
     return sign * primary(depth);
   }
 
-  function product(depth) {
-    let value = signed(depth);
-    while (peek()?.kind === '*' || peek()?.kind === '/') {
+  // One level of left-associative operators over the level below it.
+  function chain(operators, next, depth) {
+    let value = next(depth);
+    while (operators.includes(peek()?.kind)) {
       const operator = peek().kind;
       at += 1;
-      const right = signed(depth);
-      if (operator === '/' && right === 0) fail('Division by zero.');
-      value = operator === '*' ? value * right : value / right;
+      value = APPLY[operator](value, next(depth));
     }
     return value;
   }
-
-  function sum(depth) {
-    let value = product(depth);
-    while (peek()?.kind === '+' || peek()?.kind === '-') {
-      const operator = peek().kind;
-      at += 1;
-      const right = product(depth);
-      value = operator === '+' ? value + right : value - right;
-    }
-    return value;
-  }
+  const product = (depth) => chain('*/', signed, depth);
+  const sum = (depth) => chain('+-', product, depth);
 
   const value = sum(0);
   const rest = peek();

@@ -86,29 +86,24 @@ function velocitySignDropped(core, params, answers, truth) {
 
 // The rule "N_min/J_max, N_max/J_min", right for nonnegative numerators,
 // applied to a negative one.
+const SHORTCUT = [
+  { key: 'aMin', numerator: 'min', inertia: 'max', why: 'the larger inertia gives the smaller magnitude: N_min/J_max is not the most negative quotient' },
+  { key: 'aMax', numerator: 'max', inertia: 'min', why: 'dividing by the smaller inertia makes it more negative, not larger' },
+];
+
 function otherInertiaEnd(core, params, answers, truth) {
   const { numerator, candidates } = truth.bounds;
-  const quotient = (n, j) => candidates.find((c) => c.numerator === n && c.inertia === j).acceleration;
-  const findings = [];
-  const lower = quotient('min', 'max');
-  if (numerator[0] < 0 && differs(lower, truth.aMin) && gave(answers, 'aMin', lower)) {
-    findings.push({
+  return SHORTCUT.flatMap(({ key, numerator: end, inertia, why }) => {
+    const quotient = candidates.find((c) => c.numerator === end && c.inertia === inertia).acceleration;
+    const n = numerator[end === 'min' ? 0 : 1];
+    if (!(n < 0 && differs(quotient, truth[key]) && gave(answers, key, quotient))) return [];
+    return [{
       kind: 'other-inertia-end',
-      keys: ['aMin'],
-      text: `a_min = ${s(answers.aMin)} is N_min/J_max. N_min = ${s(numerator[0])} is negative, so the larger inertia `
-        + 'gives the smaller magnitude: N_min/J_max is not the most negative quotient. Compare all four.',
-    });
-  }
-  const upper = quotient('max', 'min');
-  if (numerator[1] < 0 && differs(upper, truth.aMax) && gave(answers, 'aMax', upper)) {
-    findings.push({
-      kind: 'other-inertia-end',
-      keys: ['aMax'],
-      text: `a_max = ${s(answers.aMax)} is N_max/J_min. N_max = ${s(numerator[1])} is negative, so dividing by the `
-        + 'smaller inertia makes it more negative, not larger. Compare all four quotients.',
-    });
-  }
-  return findings;
+      keys: [key],
+      text: `${ANSWER_SYMBOLS[key]} = ${s(answers[key])} is N_${end}/J_${inertia}. N_${end} = ${s(n)} is negative, so ${why}. `
+        + 'Compare all four quotients.',
+    }];
+  });
 }
 
 function endsSwapped(core, params, answers, truth) {

@@ -70,8 +70,9 @@ export async function startLesson({ labPage }) {
   const saveAnswers = (task) => (answers) => progress.update(task, { answers, checked: false });
 
   // The lab, if a comparison is on the page: hidden from the start, as its
-  // sweep holds every comparison's answer.
-  const labHome = main.querySelector('[data-lab-home]') ?? main.querySelector('[data-lab-slot]');
+  // sweep holds every comparison's answer. Its home is the explore section,
+  // or the one comparison of an embed (it moves into the step's slot).
+  const labHome = main.querySelector('[data-lab-home]') ?? main.querySelector('[data-step]');
   const labElement = labHome && Object.assign(document.createElement('div'), { className: 'lesson-lab' });
   let lab = null;
   if (labElement) {

@@ -20,6 +20,28 @@ function readAnswers(element) {
   return answers;
 }
 
+const create = (tag, properties, data = {}) => {
+  const element = Object.assign(document.createElement(tag), properties);
+  Object.assign(element.dataset, data);
+  return element;
+};
+
+// The parts every comparison has, around its own question: Set up the lab
+// (and what it did) before the question, the check, its feedback and the
+// slot the lab moves into after it.
+function addControls(element) {
+  const setup = create('button', { type: 'button', className: 'setup', textContent: 'Set up the lab' }, { action: 'setup' });
+  const status = create('p', { className: 'step-status' });
+  status.setAttribute('role', 'status');
+  element.querySelector('.question').before(setup, status);
+  const check = create('button', { type: 'button', className: 'check', textContent: 'Check my prediction' }, { check: '' });
+  const feedback = create('p', { className: 'feedback' }, { feedback: '' });
+  feedback.setAttribute('role', 'status');
+  const slot = create('div', { className: 'lab-slot' }, { labSlot: '' });
+  element.append(check, feedback, slot);
+  return { setup, status, check, feedback, slot };
+}
+
 /**
  * root: where the steps are. lab: the mounted lab's handle and labElement
  * the element it is mounted in (moved from slot to slot). onPending(name)
@@ -46,21 +68,16 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
     const comparison = COMPARISONS[name];
     const values = { ...comparison.params, ...comparison.setup };
     for (const span of element.querySelectorAll('[data-setup]')) span.textContent = s(values[span.dataset.setup]);
-    const setup = element.querySelector('[data-action="setup"]');
-    const status = Object.assign(document.createElement('p'), { className: 'step-status' });
-    status.setAttribute('role', 'status');
-    setup.after(status);
-    const step = {
-      name, element, comparison, status, feedback: element.querySelector('[data-feedback]'), slot: element.querySelector('[data-lab-slot]'),
-    };
+    const { setup, status, check, feedback, slot } = addControls(element);
+    const step = { name, element, comparison, status, feedback, slot };
     setup.addEventListener('click', () => {
       setUpLab(step);
       setPending(name);
     });
-    element.querySelector('[data-check]').addEventListener('click', () => check(step));
+    check.addEventListener('click', () => checkStep(step));
     for (const input of element.querySelectorAll('[data-answer]')) input.addEventListener('input', () => onInput(name, readAnswers(element)));
     element.querySelector('input[type="text"][data-answer]')?.addEventListener('keydown', (event) => {
-      if (event.key === 'Enter') check(step);
+      if (event.key === 'Enter') checkStep(step);
     });
     return step;
   }
@@ -86,7 +103,7 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
     step.element.dataset.state = 'checked';
   }
 
-  function check(step) {
+  function checkStep(step) {
     clearResult(step);
     const answers = readAnswers(step.element);
     const result = gradeComparison(core, step.name, answers);
