@@ -116,11 +116,12 @@ test('every comparison: nothing of its answer on the page until the check, then 
   for (const { hiddenEverywhere } of COMPARISONS) {
     for (const text of hiddenEverywhere) assert.ok(!(await wholePage(page)).includes(text), `${text} on the fresh page`);
   }
-  assert.equal(await page.locator('.lesson-lab [data-action="reveal"]').count(), 1);
-  const textBefore = await page.$eval('[data-live="aMax"]', (element) => element.textContent);
+  assert.equal(await page.isVisible('.lesson-lab [data-action="reveal"]'), true);
+  const derivedMax = () => page.$eval('[data-live="aMax"]', (element) => element.textContent);
 
   for (const comparison of COMPARISONS) {
     const { name } = comparison;
+    const textBefore = await derivedMax();
     await page.click(`${step(name)} [data-action="setup"]`);
     assert.equal(await page.$eval(`${step(name)} .lesson-lab`, (element) => Boolean(element)), true, `${name}: the lab under the step`);
     const everything = await wholePage(page);
@@ -129,7 +130,7 @@ test('every comparison: nothing of its answer on the page until the check, then 
     for (const text of comparison.hiddenInLab) assert.ok(!inStepAndLab.includes(text), `${name}: ${text} in the step or its lab`);
     assert.deepEqual(await feedbackOf(page, step(name)), { text: '', correct: undefined });
     // The text waits with the lab: it still shows the case from before.
-    assert.equal(await page.$eval('[data-live="aMax"]', (element) => element.textContent), textBefore);
+    assert.equal(await derivedMax(), textBefore, `${name}: the text waits`);
     await page.locator(step(name)).screenshot({ path: `${SCREENSHOTS}lesson-${name}-before.png` });
 
     await answerStep(page, name, comparison.wrong);
@@ -141,7 +142,7 @@ test('every comparison: nothing of its answer on the page until the check, then 
     feedback = await feedbackOf(page, step(name));
     assert.equal(feedback.correct, 'true', name);
     assert.match(feedback.text, /^Your prediction held\./);
-    assert.equal(await page.locator('.lesson-lab [data-action="reveal"]').count(), 0, `${name}: revealed`);
+    assert.equal(await page.isVisible('.lesson-lab [data-action="reveal"]'), false, `${name}: revealed`);
     await page.locator(step(name)).screenshot({ path: `${SCREENSHOTS}lesson-${name}-after.png` });
   }
   assert.deepEqual(await cspViolations(page), []);
@@ -237,7 +238,7 @@ test('bad answer text: a clear message under the answer, nothing checked, nothin
   // A step with no choice made is not committed either.
   await page.click(`${step('negative-acceleration')} [data-check]`);
   assert.deepEqual(await feedbackOf(page, step('negative-acceleration')), { text: 'Nothing was checked yet: Choose an answer first.', correct: undefined });
-  assert.equal(await page.locator('.lesson-lab [data-action="reveal"]').count(), 1);
+  assert.equal(await page.isVisible('.lesson-lab [data-action="reveal"]'), true);
   assert.deepEqual(page.problems, []);
   await page.close();
 });
@@ -295,7 +296,7 @@ test('progress: answers and predictions survive a reload; Start over clears them
   assert.equal((await feedbackOf(page, exercise('1'))).correct, undefined);
   assert.equal(await page.isChecked(`${step('zero-acceleration-command')} [value="both"]`), false);
   assert.ok(!(await wholePage(page)).includes('0.375'), 'the zero row is hidden again');
-  assert.equal(await page.locator('[data-lab-home] .lesson-lab [data-action="reveal"]').count(), 1);
+  assert.equal(await page.isVisible('[data-lab-home] .lesson-lab [data-action="reveal"]'), true);
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
   assert.equal(await page.inputValue(`${exercise('1')} [data-answer="aMax"]`), '');
@@ -321,7 +322,7 @@ test('an embedded step and exercise post their attempts to a host on another ori
   const { page, frame } = await openEmbed(lab, host, 'lesson.html?step=negative-acceleration&embed=1', { width: 720, height: 600, fit: true });
   // Only the step and its lab are in the frame; the lab waits, set up by the link.
   assert.deepEqual(await frame.$$eval('[data-step], [data-exercise]', (elements) => elements.map((e) => e.dataset.step ?? e.dataset.exercise)), ['negative-acceleration']);
-  assert.equal(await frame.locator('.lesson-lab [data-action="reveal"]').count(), 1);
+  assert.equal(await frame.isVisible('.lesson-lab [data-action="reveal"]'), true);
   assert.ok(!(await wholePage(frame)).includes('1.625'));
   await page.screenshot({ path: `${SCREENSHOTS}lesson-embed-step-before.png` });
   await answerStep(frame, 'negative-acceleration', { inertia: 'j-max' });

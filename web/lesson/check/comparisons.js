@@ -4,6 +4,7 @@
 // result when the student checks, never stored, and the feedback says why
 // with the core's numbers, pointing at what the band shows.
 import { POSITIONS, findPreset, presetParameters } from '../../lab/state/presets.js';
+import { outsidePhrases } from '../../lab/views/model-text.js';
 import { parseAnswer } from './answer-parser.js';
 import { shortText as s } from './number-text.js';
 import { extremeQuotient, quotientName } from './quotients.js';
@@ -95,8 +96,6 @@ function exactNominal(core, params, answers) {
   };
 }
 
-const INSIDE_WORDS = { inertia: ['J', 'J_min', 'J_max'], damping: ['B', 'B_min', 'B_max'], disturbance: ['d', '−D', 'D'] };
-
 function outsideBox(core, params, answers) {
   const number = parseAnswer(answers.acceleration ?? '');
   if ('error' in number) return { errors: { acceleration: number.error } };
@@ -107,12 +106,7 @@ function outsideBox(core, params, answers) {
   if (actual.insideBox) right = actual.acceleration >= lo && actual.acceleration <= hi ? 'inside' : 'contradicts';
   const accelerationRight = isClose(number.value, actual.acceleration);
   const correct = accelerationRight && answers.verdict === right;
-  const model = { inertia: OUTSIDE_MODEL.j, damping: OUTSIDE_MODEL.b, disturbance: OUTSIDE_MODEL.d };
-  const outside = Object.entries(actual.inside).filter(([, inside]) => !inside).map(([part]) => {
-    const [symbol, low, high] = INSIDE_WORDS[part];
-    const [min, max] = bounds.box[part];
-    return model[part] < min ? `${symbol} = ${s(model[part])} is below ${low} = ${s(min)}` : `${symbol} = ${s(model[part])} is above ${high} = ${s(max)}`;
-  });
+  const outside = outsidePhrases(OUTSIDE_MODEL, actual, bounds.box);
   const yours = accelerationRight ? '' : ` (your ${s(number.value)} is off by ${s(Math.abs(number.value - actual.acceleration))})`;
   return {
     correct,

@@ -6,7 +6,7 @@
 import { reportHeight } from '../../lab/entry/embed-height.js';
 import { mountLab } from '../../lab/entry/mount-lab.js';
 import { sharedCore } from '../../lab/state/core.js';
-import { LISTS } from '../../lab/state/options.js';
+import { CONTROL_NAMES } from '../../lab/state/option-schema.js';
 import { INITIAL_STATE, PARAMETER_KEYS, pick } from '../../lab/state/quantities.js';
 import { ignoredNote } from '../../lab/state/url.js';
 import { showNote } from '../../lab/views/note.js';
@@ -29,9 +29,16 @@ const CHECKED_TASKS = ['exercise:sources', 'exercise:1', 'exercise:2'];
 
 // Embed mode with a task: the page is that task alone; everything else is
 // removed, not hidden, so no other answer or id is in the frame.
+// Its heading moves up a level, to follow the page's title.
 function keepOnly(main, task) {
   const target = task && main.querySelector(`[${task[0]}="${task[1]}"]`);
-  if (target) main.replaceChildren(target);
+  if (!target) return;
+  main.replaceChildren(target);
+  const heading = target.querySelector('h3');
+  const raised = document.createElement('h2');
+  for (const { name, value } of heading.attributes) raised.setAttribute(name, value);
+  raised.append(...heading.childNodes);
+  heading.replaceWith(raised);
 }
 
 function summary(progress) {
@@ -78,7 +85,7 @@ export async function startLesson({ labPage }) {
   if (labElement) {
     labHome.append(labElement);
     lab = await mountLab(labElement, {
-      id: 'lab', embed: true, hide: HIDDEN_PARTS, controls: LISTS.controls.filter((name) => name !== 'actions'), linkBase: labPage,
+      id: 'lab', embed: true, hide: HIDDEN_PARTS, controls: CONTROL_NAMES.filter((name) => name !== 'actions'), linkBase: labPage,
     });
     // The lesson's lab, for tests and the console, as on the lab's page.
     window.accelLab = lab;

@@ -70,9 +70,10 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
     for (const span of element.querySelectorAll('[data-setup]')) span.textContent = s(values[span.dataset.setup]);
     const { setup, status, check, feedback, slot } = addControls(element);
     const step = { name, element, comparison, status, feedback, slot };
+    // Waiting first, so the text holds its case while the lab changes.
     setup.addEventListener('click', () => {
-      setUpLab(step);
       setPending(name);
+      setUpLab(step);
     });
     check.addEventListener('click', () => checkStep(step));
     for (const input of element.querySelectorAll('[data-answer]')) input.addEventListener('input', () => onInput(name, readAnswers(element)));
@@ -120,16 +121,15 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
 
   const steps = [...root.querySelectorAll('[data-step]')].map(build);
   // The lab's own Reveal button ends the wait, prediction or not.
-  lab.on('reveal', () => {
-    if (pending) setPending(null);
+  lab.on('reveal', ({ by }) => {
+    if (by === 'button' && pending) setPending(null);
   });
 
   return {
     pending: () => pending,
     setUp(name) {
-      const step = steps.find((candidate) => candidate.name === name);
-      setUpLab(step);
       setPending(name);
+      setUpLab(steps.find((candidate) => candidate.name === name));
     },
     // A saved record: answers back; a checked step shows its feedback again
     // (graded anew by the core; the lab is left as it is).
