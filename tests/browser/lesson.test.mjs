@@ -77,7 +77,7 @@ const COMPARISONS = [
     name: 'exact-nominal-model',
     right: { band: 'on-nominal' },
     wrong: { band: 'around-nominal' },
-    hiddenEverywhere: ['[1, 1]', '[1.000000, 1.000000]'],
+    hiddenEverywhere: ['a ∈ [1, 1]', '[1.000000, 1.000000]'],
     hiddenInLab: ['gives 1.000000'],
     says: /a ∈ \[1, 1\] rad\/s²\. The band has collapsed onto the dashed nominal line/,
   },
