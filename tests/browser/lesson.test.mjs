@@ -44,6 +44,13 @@ const feedbackOf = (page, selector) => page.$eval(`${selector} [data-feedback]`,
   text: element.textContent, correct: element.dataset.correct,
 }));
 const fixtureCase = (prefix) => fixtures.cases.find((c) => c.name.startsWith(prefix));
+// A screenshot of an element's rows across the whole width (the lab is wider than a step).
+async function shoot(page, selector, name) {
+  const box = await page.locator(selector).boundingBox();
+  const { width } = page.viewportSize();
+  const top = box.y + await page.evaluate(() => window.scrollY);
+  await page.screenshot({ path: `${SCREENSHOTS}lesson-${name}.png`, fullPage: true, clip: { x: 0, y: top, width, height: box.height } });
+}
 
 // Each comparison: a right and a wrong prediction, what must not be on the
 // page before the check (anywhere, and in the step and the lab), and what
@@ -131,7 +138,7 @@ test('every comparison: nothing of its answer on the page until the check, then 
     assert.deepEqual(await feedbackOf(page, step(name)), { text: '', correct: undefined });
     // The text waits with the lab: it still shows the case from before.
     assert.equal(await derivedMax(), textBefore, `${name}: the text waits`);
-    await page.locator(step(name)).screenshot({ path: `${SCREENSHOTS}lesson-${name}-before.png` });
+    await shoot(page, step(name), `${name}-before`);
 
     await answerStep(page, name, comparison.wrong);
     let feedback = await feedbackOf(page, step(name));
@@ -143,7 +150,7 @@ test('every comparison: nothing of its answer on the page until the check, then 
     assert.equal(feedback.correct, 'true', name);
     assert.match(feedback.text, /^Your prediction held\./);
     assert.equal(await page.isVisible('.lesson-lab [data-action="reveal"]'), false, `${name}: revealed`);
-    await page.locator(step(name)).screenshot({ path: `${SCREENSHOTS}lesson-${name}-after.png` });
+    await shoot(page, step(name), `${name}-after`);
   }
   assert.deepEqual(await cspViolations(page), []);
   assert.deepEqual(page.problems, []);

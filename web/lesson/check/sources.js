@@ -2,10 +2,10 @@
 // in J a = τ − B v + d. Feedback after a check says, for every example, what
 // it changes; the kinds are named in the page's select lists.
 export const KINDS = {
-  parameter: { name: 'Parameter uncertainty', changes: 'a coefficient inside the equation (J or B) differs from its estimate' },
-  disturbance: { name: 'Physical disturbance', changes: 'a real torque acts on the joint: the d in J a = τ − B v + d' },
-  measurement: { name: 'Measurement noise', changes: 'the controller is told a wrong v (and so sends a wrong τ); the joint itself is unchanged' },
-  missing: { name: 'Missing physics', changes: 'the equation lacks an effect or a state; no choice of J, B or d inside it fits' },
+  parameter: { name: 'parameter uncertainty', changes: 'changes a coefficient, J or B, of J a = τ − B v + d' },
+  disturbance: { name: 'physical disturbance', changes: 'adds a real torque on the joint: the d of J a = τ − B v + d' },
+  measurement: { name: 'measurement noise', changes: 'changes the v the controller reads (and so the τ it sends), not the joint' },
+  missing: { name: 'missing physics', changes: 'needs a term or a state that J a = τ − B v + d does not have' },
 };
 
 export const EXAMPLES = {
@@ -23,9 +23,10 @@ export function gradeSorting(answers) {
   const unsorted = Object.keys(EXAMPLES).filter((name) => !KINDS[answers[name]]);
   if (unsorted.length > 0) return { errors: Object.fromEntries(unsorted.map((name) => [name, 'Choose a kind.'])) };
   const items = Object.fromEntries(Object.entries(EXAMPLES).map(([name, { kind, why }]) => {
+    const chosen = KINDS[answers[name]];
     const right = answers[name] === kind;
-    const verdict = right ? `Right: ${KINDS[kind].name.toLowerCase()}.` : `Not ${KINDS[answers[name]].name.toLowerCase()}: this is ${KINDS[kind].name.toLowerCase()}.`;
-    return [name, { right, text: `${verdict} ${why} It changes this: ${KINDS[kind].changes}.` }];
+    const verdict = right ? `Right: ${chosen.name}.` : `Not ${chosen.name} (which ${chosen.changes}): this is ${KINDS[kind].name}.`;
+    return [name, { right, text: `${verdict} ${why} This kind ${KINDS[kind].changes}.` }];
   }));
   return { correct: Object.values(items).every((item) => item.right), items };
 }

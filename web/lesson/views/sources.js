@@ -5,7 +5,8 @@ import { KINDS, gradeSorting } from '../check/sources.js';
 export function createSources(element, { onInput, onCheck }) {
   const selects = [...element.querySelectorAll('select[data-answer]')];
   for (const select of selects) {
-    const options = [['', 'Choose a kind'], ...Object.entries(KINDS).map(([value, kind]) => [value, kind.name])];
+    const named = (text) => text[0].toUpperCase() + text.slice(1);
+    const options = [['', 'Choose a kind'], ...Object.entries(KINDS).map(([value, kind]) => [value, named(kind.name)])];
     select.replaceChildren(...options.map(([value, text]) => Object.assign(document.createElement('option'), { value, textContent: text })));
   }
   const itemFeedback = (name) => element.querySelector(`[data-item-feedback="${name}"]`);
