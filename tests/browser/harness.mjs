@@ -95,6 +95,21 @@ export function startHost(labOrigin) {
   })));
 }
 
+// The lab's server and browser with a host on a second origin, for a test
+// file's before(); close() stops all three.
+export async function startLabWithHost() {
+  const lab = await startLab();
+  const host = await startHost(new URL(lab.url).origin);
+  return {
+    lab,
+    host,
+    async close() {
+      await lab.close();
+      await host.close();
+    },
+  };
+}
+
 // Opens the host with one frame of the lab at query, width x height; the
 // page's problems include the frame's.
 export async function openEmbed(lab, host, query, { width, height, fit = false, initScript }) {

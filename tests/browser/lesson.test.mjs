@@ -19,19 +19,17 @@ import { pathToFileURL } from 'node:url';
 import { practiceCase } from '../../web/lesson/check/practice.js';
 import {
   SCREENSHOTS, VIEWPORTS, axeViolations, core, cspViolations, fixtures, openEmbed, openLab, readouts, recordViolations,
-  startHost, startLab, watchedPage,
+  startLabWithHost, watchedPage,
 } from './harness.mjs';
 
 let lab;
 let host;
+let site;
 before(async () => {
-  lab = await startLab();
-  host = await startHost(new URL(lab.url).origin);
+  site = await startLabWithHost();
+  ({ lab, host } = site);
 });
-after(async () => {
-  await lab?.close();
-  await host?.close();
-});
+after(() => site?.close());
 
 const openLesson = (query = '', options = {}) => openLab(lab, `lesson.html${query}`, { viewport: { width: 1280, height: 900 }, ...options });
 const step = (name) => `[data-step="${name}"]`;

@@ -99,7 +99,9 @@ export function createExercise(element, core, exercise, { onInput, onCheck }) {
       inputs[key]?.setAttribute('aria-invalid', 'true');
     }
     const first = Object.keys(errors)[0];
-    feedback.textContent = `Nothing was checked yet: ${Object.keys(errors).length === 1 ? 'one answer needs' : 'some answers need'} fixing first (see the message under it).`;
+    feedback.textContent = Object.keys(errors).length === 1
+      ? 'Nothing was checked yet: one answer needs fixing first (see the message under it).'
+      : 'Nothing was checked yet: some answers need fixing first (see the messages under them).';
     (inputs[first] ?? choices[0])?.focus();
   }
 
