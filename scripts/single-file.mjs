@@ -49,7 +49,8 @@ function withLesson(html, lesson) {
   const template = `<template id="lesson-page" data-title="${title}">${body}</template>\n`;
   let out = replaceTags(html, /<\/body>/, (tag) => `${template}${tag}`);
   out = replaceTags(out, /<link rel="stylesheet" href="lab\.css">/, (tag) => `${tag}\n  <link rel="stylesheet" href="lesson.css">`);
-  return replaceTags(out, /href="lesson\.html"/, () => 'href="?page=lesson"');
+  out = replaceTags(out, /href="lesson\.html"/, () => 'href="?page=lesson"');
+  return replaceTags(out, /href="index\.html"/, () => 'href="?"');
 }
 
 export async function buildSingleFile(root, outFile) {

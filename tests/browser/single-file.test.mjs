@@ -73,6 +73,9 @@ test('everything is inline, under a hash-based CSP without unsafe-inline or unsa
   assert.match(policy, /script-src 'sha256-[A-Za-z0-9+/]+=*' 'wasm-unsafe-eval'/);
   assert.match(policy, /style-src 'sha256-[A-Za-z0-9+/=]+'( 'sha256-[A-Za-z0-9+/=]+')*;/);
   assert.doesNotMatch(policy, /'unsafe-inline'|'unsafe-eval'|\*/);
-  // No src= or href= that would need the network or a sibling file.
-  assert.deepEqual([...html.matchAll(/\b(?:src|href)="([^"]*)"/g)].map((m) => m[1]).filter((url) => !url.startsWith('data:')), []);
+  // No src= or href= that would need the network or a sibling file (links
+  // within the file, between its two pages and to the lesson's sections, aside).
+  const links = [...html.matchAll(/\b(?:src|href)="([^"]*)"/g)].map((m) => m[1]);
+  assert.deepEqual(links.filter((url) => !url.startsWith('data:') && !/^[?#]/.test(url)), []);
+  assert.ok(links.includes('?page=lesson') && links.includes('?'), 'the links between the lab and the lesson');
 });
