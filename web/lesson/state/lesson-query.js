@@ -7,11 +7,20 @@
 //   page=lesson    the single file's lesson mode (accel-lab.html?page=lesson)
 import { quoted } from '../../lab/state/url.js';
 import { STEP_NAMES } from '../check/comparisons.js';
-import { readSeed } from '../check/practice.js';
+import { MAX_SEED, readSeed } from '../check/practice.js';
 
 export const EXERCISE_NAMES = ['sources', '1', '2', 'practice'];
 const SWITCHES = ['embed', 'practice'];
 const BOOLEANS = new Map([['1', true], ['true', true], ['0', false], ['false', false]]);
+// What each key takes, for the note on a value it cannot use.
+const RULES = {
+  step: `a comparison (${STEP_NAMES.join(', ')})`,
+  exercise: `an exercise (${EXERCISE_NAMES.join(', ')})`,
+  seed: `a whole number from 0 to ${MAX_SEED}`,
+  embed: '0 or 1',
+  practice: '0 or 1',
+  page: 'lesson',
+};
 
 export function readLessonQuery(search) {
   const options = { embed: false, practice: false };
@@ -22,7 +31,7 @@ export function readLessonQuery(search) {
     else if (key === 'seed' && readSeed(text) !== undefined) options.seed = readSeed(text);
     else if (SWITCHES.includes(key) && BOOLEANS.has(text)) options[key] = BOOLEANS.get(text);
     else if (key === 'page' && text === 'lesson') continue;
-    else if (['step', 'exercise', 'seed', 'page', ...SWITCHES].includes(key)) notes.push(`${key}=${quoted(text)} is not one of its values`);
+    else if (Object.hasOwn(RULES, key)) notes.push(`${key}=${quoted(text)} is not ${RULES[key]}`);
     else notes.push(`unknown parameter ${quoted(key)}`);
   }
   if (options.step && options.exercise) {

@@ -120,9 +120,9 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
   }
 
   const steps = [...root.querySelectorAll('[data-step]')].map(build);
-  // The lab's own Reveal button ends the wait, prediction or not.
-  lab.on('reveal', ({ by }) => {
-    if (by === 'button' && pending) setPending(null);
+  // Any reveal ends the wait: the check's, the lab's Reveal button, its reset.
+  lab.on('reveal', () => {
+    if (pending) setPending(null);
   });
 
   return {
