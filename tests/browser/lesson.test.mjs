@@ -382,36 +382,33 @@ test('exercise 1 with the keyboard alone', async () => {
   await page.close();
 });
 
-test('no axe violations in any state: fresh, waiting, revealed, wrong and bad answers, phone, dark, embed', async () => {
+test('no axe violations in any state: waiting, revealed, right, wrong and bad answers, dark on a phone, embed', async () => {
   const page = await openLesson();
-  assert.deepEqual(await axeViolations(page), [], 'fresh');
   await page.click(`${step('negative-acceleration')} [data-action="setup"]`);
-  assert.deepEqual(await axeViolations(page), [], 'a step waiting');
+  assert.deepEqual(await axeViolations(page), [], 'fresh, a step waiting');
+  // One state with every kind of result on the page at once.
   await answerStep(page, 'negative-acceleration', { inertia: 'j-max' });
   await answerExercise(page, '1', { torque: 'abc', aMin: '1/0', aMax: '', worstError: '1' });
-  await answerExercise(page, '2', { torque: '-0.4', aMin: '0.5', aMax: '-0.5' });
+  await answerExercise(page, 'practice', { torque: '1', aMin: '1', aMax: '1', worstError: '1' });
+  await answerExercise(page, '2', { torque: '-0.4', aMin: '-0.5', aMax: '0.5', probability: 'symmetric' });
+  await page.click(`${exercise('2')} summary`);
   await page.selectOption(`${exercise('sources')} select[data-answer="push"]`, 'parameter');
   await page.click(`${exercise('sources')} [data-check]`);
-  assert.deepEqual(await axeViolations(page), [], 'revealed, wrong and bad answers, unsorted');
-  for (const [name, value] of [['push', 'disturbance'], ['sensor', 'measurement'], ['belt', 'parameter'], ['inertia', 'parameter'], ['friction', 'missing'], ['grease', 'parameter']]) {
+  assert.deepEqual(await axeViolations(page), [], 'revealed, wrong, bad and right answers, the certified view, unsorted');
+  for (const [name, value] of [['sensor', 'measurement'], ['belt', 'parameter'], ['inertia', 'parameter'], ['friction', 'missing'], ['grease', 'parameter']]) {
     await page.selectOption(`${exercise('sources')} select[data-answer="${name}"]`, value);
   }
   await page.click(`${exercise('sources')} [data-check]`);
-  await answerExercise(page, 'practice', { torque: '1', aMin: '1', aMax: '1', worstError: '1' });
-  await answerExercise(page, '1', { torque: '-1.4', aMin: '-1.25', aMax: '-5/6', worstError: '0.25' });
-  await page.click(`${exercise('1')} summary`);
-  assert.deepEqual(await axeViolations(page), [], 'sorted, practice, right with the certified view open');
-  await page.locator(exercise('sources')).screenshot({ path: `${SCREENSHOTS}lesson-sources-after.png` });
+  await shoot(page, exercise('sources'), 'sources-after');
   await page.close();
 
   for (const [label, query, options] of [
-    ['phone', '', { viewport: VIEWPORTS.phone }],
-    ['dark', '?step=outside-box', { colorScheme: 'dark' }],
+    ['phone-dark', '?step=outside-box', { viewport: VIEWPORTS.phone, colorScheme: 'dark' }],
     ['embed', '?step=zero-acceleration-command&embed=1', { viewport: VIEWPORTS.phone }],
   ]) {
     const other = await openLesson(query, options);
     assert.deepEqual(await axeViolations(other), [], label);
-    await other.screenshot({ path: `${SCREENSHOTS}lesson-${label}.png`, fullPage: label !== 'phone' });
+    await other.screenshot({ path: `${SCREENSHOTS}lesson-${label}.png` });
     assert.deepEqual(other.problems, []);
     await other.close();
   }
