@@ -21,7 +21,7 @@ const NAME_OF = `(element) => element.id || element.dataset.part
 const focused = (page) => page.evaluate(`(() => {
   const element = document.activeElement;
   return { name: (${NAME_OF})(element), id: element.id, tag: element.tagName, type: element.type,
-    text: element.textContent.trim(), dataset: { ...element.dataset } };
+    text: element.textContent.trim(), dataset: { ...element.dataset }, inLab: Boolean(element.closest('.accel-lab')) };
 })()`);
 
 let lab;
@@ -152,6 +152,8 @@ async function keyboardWalk(page) {
     await page.keyboard.press('Tab');
     const stop = await focused(page);
     if (stop.tag === 'BODY' || stops.some((s) => s.name === stop.name)) break;
+    // The page's own link around the lab (to the lesson) is no control of it.
+    if (stop.tag === 'A' && !stop.inLab) continue;
     stops.push(stop);
     if (stop.type === 'range') {
       const key = stop.id.replace(/^lab-|-slider$/g, '');
