@@ -55,7 +55,7 @@ test('lets other pages frame the lab, for embed mode', async () => {
 });
 
 test('serves the mount API\'s bundle and the demo', async () => {
-  for (const path of ['/accel-lab.js', '/demo.html', '/demo.js']) assert.equal((await get(path)).status, 200, path);
+  for (const path of ['/accel-lab.js', '/demo.html', '/demo.js', '/lesson.html', '/lesson.js', '/lesson.css']) assert.equal((await get(path)).status, 200, path);
 });
 
 test('answers 404 for a missing file', async () => {
