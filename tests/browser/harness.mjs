@@ -60,7 +60,8 @@ export async function startLab({ args = [] } = {}) {
   };
 }
 
-// The host's script: the README's snippet, plus a record of what arrived.
+// The host's script: the docs' snippet, plus a record of what arrived: the
+// heights, the lesson's attempts, and anything else.
 const HOST_JS = `
 const params = new URLSearchParams(location.search);
 const frame = document.createElement('iframe');
@@ -72,10 +73,19 @@ frame.style.height = params.get('height') + 'px';
 document.body.append(frame);
 window.heights = [];
 let fit = params.has('fit');
+window.attempts = [];
+window.otherMessages = [];
 addEventListener('message', (event) => {
   const message = event.data;
   if (event.source !== frame.contentWindow) return;
-  if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) return;
+  if (message?.type === 'accel-lab:attempt' && message.version === 1) {
+    window.attempts.push({ message, origin: event.origin });
+    return;
+  }
+  if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) {
+    window.otherMessages.push(message);
+    return;
+  }
   window.heights.push({ message, origin: event.origin });
   if (fit) frame.style.height = message.height + 'px';
 });
@@ -109,6 +119,21 @@ export function startHost(labOrigin) {
     url: `http://127.0.0.1:${server.address().port}/`,
     close: () => new Promise((done) => server.close(done)),
   })));
+}
+
+// The lab's server and browser with a host on a second origin, for a test
+// file's before(); close() stops all three.
+export async function startLabWithHost() {
+  const lab = await startLab();
+  const host = await startHost(new URL(lab.url).origin);
+  return {
+    lab,
+    host,
+    async close() {
+      await lab.close();
+      await host.close();
+    },
+  };
 }
 
 // Opens the host with one frame of the lab at query, width x height; the
