@@ -60,7 +60,8 @@ export async function startLab({ args = [] } = {}) {
   };
 }
 
-// The host's script: the README's snippet, plus a record of what arrived.
+// The host's script: the docs' snippet, plus a record of what arrived: the
+// heights, the lesson's attempts, and anything else.
 const HOST_JS = `
 const params = new URLSearchParams(location.search);
 const frame = document.createElement('iframe');
@@ -72,10 +73,19 @@ frame.style.height = params.get('height') + 'px';
 document.body.append(frame);
 window.heights = [];
 let fit = params.has('fit');
+window.attempts = [];
+window.otherMessages = [];
 addEventListener('message', (event) => {
   const message = event.data;
   if (event.source !== frame.contentWindow) return;
-  if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) return;
+  if (message?.type === 'accel-lab:attempt' && message.version === 1) {
+    window.attempts.push({ message, origin: event.origin });
+    return;
+  }
+  if (message?.type !== 'accel-lab:height' || message.version !== 1 || !Number.isInteger(message.height)) {
+    window.otherMessages.push(message);
+    return;
+  }
   window.heights.push({ message, origin: event.origin });
   if (fit) frame.style.height = message.height + 'px';
 });
@@ -109,6 +119,21 @@ export function startHost(labOrigin) {
     url: `http://127.0.0.1:${server.address().port}/`,
     close: () => new Promise((done) => server.close(done)),
   })));
+}
+
+// The lab's server and browser with a host on a second origin, for a test
+// file's before(); close() stops all three.
+export async function startLabWithHost() {
+  const lab = await startLab();
+  const host = await startHost(new URL(lab.url).origin);
+  return {
+    lab,
+    host,
+    async close() {
+      await lab.close();
+      await host.close();
+    },
+  };
 }
 
 // Opens the host with one frame of the lab at query, width x height; the
@@ -213,6 +238,31 @@ export function exactBounds(params) {
 export function certifiedBounds(params) {
   const texts = Object.fromEntries(Object.entries(params).map(([key, value]) => [key, String(value)]));
   return core.bounds({ ...texts, certified: true });
+}
+
+// A downloaded PNG at path, decoded in page: its signature checked, its
+// size, its top-left pixel, how many pixels are not opaque and how many have
+// the band's light blue (blue well above red, not dark).
+export async function pngPixels(page, path) {
+  const png = await readFile(path);
+  const signature = [137, 80, 78, 71, 13, 10, 26, 10];
+  if (!signature.every((byte, i) => png[i] === byte)) throw new Error(`${path} is not a PNG`);
+  const counts = await page.evaluate(async (base64) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const image = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const canvas = new OffscreenCanvas(image.width, image.height);
+    const context = canvas.getContext('2d');
+    context.drawImage(image, 0, 0);
+    const { data } = context.getImageData(0, 0, image.width, image.height);
+    let transparent = 0;
+    let bandFill = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3] < 255) transparent += 1;
+      if (data[i + 2] > 200 && data[i + 2] - data[i] > 20 && data[i] > 150) bandFill += 1;
+    }
+    return { corner: Array.from(data.subarray(0, 4)), transparent, bandFill };
+  }, png.toString('base64'));
+  return { size: [png.readUInt32BE(16), png.readUInt32BE(20)], ...counts };
 }
 
 const axeSource = await readFile(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

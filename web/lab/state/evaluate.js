@@ -5,21 +5,28 @@
 // model's acceleration is a value, not a bound.
 import { AccelInputError } from '../../api/index.mjs';
 import { NEAREST, outward } from '../views/format.js';
-import { NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
+import { modelOf } from './actual-model.js';
+import { shownParts } from './hidden-parts.js';
+import { ACTUAL_KEYS, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
 import { roundsToZero } from './typed-numbers.js';
 
 // An error's keys are those of the argument it concerns; the sweep's range
-// keys are the plot's aFrom and aTo. Every other key is the state's own.
+// keys are the plot's aFrom and aTo, the model's those of the explicit actual
+// model. Every other key is the state's own.
 const SWEEP_RANGE_KEYS = { from: 'aFrom', to: 'aTo' };
+const MODEL_KEYS = { j: 'actualJ', b: 'actualB', d: 'actualD' };
 
 // Runs one core call; a rejected input becomes an entry in errors, anything
 // else is a bug and propagates.
-function attempt(errors, call, keyNames = {}) {
+// A rule about the model as a whole names no key; it concerns the
+// components given explicitly (orKeys), the only ones that can break it.
+function attempt(errors, call, keyNames = {}, orKeys = []) {
   try {
     return call();
   } catch (error) {
     if (!(error instanceof AccelInputError)) throw error;
-    errors.push({ message: error.message, keys: error.keys.map((key) => keyNames[key] ?? key) });
+    const keys = error.keys.length > 0 ? error.keys.map((key) => keyNames[key] ?? key) : orKeys;
+    errors.push({ message: error.message, keys });
     return undefined;
   }
 }
@@ -49,17 +56,23 @@ function roundedToZero(state) {
 }
 
 // Each stage needs the previous one: no selected model without a valid box,
-// and the band is drawn without the model if only the position is invalid.
-// round is how the result's ends are printed (format.js). This is the one
-// call per redraw: every view, export and announcement reads its result, so
-// the certified sweep (milliseconds, the costliest call) is made once.
+// and the band is drawn without the model's line if the core rejects the
+// model (a position out of [-1, 1], an explicit J <= 0) or its acceleration.
+// The model's components given explicitly replace the position's
+// (actual-model.js); the core says whether the model lies inside the box.
+// round is how the result's ends are printed (format.js); shown says which
+// parts the views may render (hidden-parts.js). This is the one call per
+// redraw: every view, export and announcement reads its result, so the
+// certified sweep (milliseconds, the costliest call) is made once.
 export function evaluate(core, state) {
   const { certified } = state;
-  const mode = { certified, round: certified ? outward(core) : NEAREST };
-  const errors = NUMBER_KEYS.filter((key) => !Number.isFinite(state[key])).map((key) => ({
-    message: 'Enter a number.',
-    keys: [key],
-  }));
+  const mode = { certified, round: certified ? outward(core) : NEAREST, shown: shownParts(state.hide) };
+  // An explicit value may be absent (null), but not half typed.
+  const empty = [
+    ...NUMBER_KEYS.filter((key) => !Number.isFinite(state[key])),
+    ...ACTUAL_KEYS.filter((key) => Number.isNaN(state[key])),
+  ];
+  const errors = empty.map((key) => ({ message: 'Enter a number.', keys: [key] }));
   errors.push(...roundedToZero(state));
   if (errors.length > 0) return { ...mode, errors };
 
@@ -67,10 +80,12 @@ export function evaluate(core, state) {
   const asked = certified ? certifiedParameters(params, state.typed) : params;
   const bounds = attempt(errors, () => core.bounds(asked));
   if (!bounds) return { ...mode, errors };
-  const model = attempt(errors, () => core.selectedModel(params, pick(state, POSITION_KEYS)));
-  const actual = model && attempt(errors, () => core.actual(params, model));
+  const atPosition = attempt(errors, () => core.selectedModel(params, pick(state, POSITION_KEYS)));
+  const model = atPosition && modelOf(atPosition, state);
+  const explicit = ACTUAL_KEYS.filter((key) => state[key] !== null);
+  const actual = model && attempt(errors, () => core.actual(params, model), MODEL_KEYS, explicit);
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
-  const sweep = attempt(errors, () => core.sweep(asked, model ? { ...range, model } : range), SWEEP_RANGE_KEYS);
+  const sweep = attempt(errors, () => core.sweep(asked, actual ? { ...range, model } : range), SWEEP_RANGE_KEYS);
   // The parameters certified mode read as typed rather than as their doubles, for the note that says so.
   const asTyped = certified ? PARAMETER_KEYS.filter((key) => state.typed[key] !== undefined)
     .map((key) => ({ key, text: state.typed[key], value: state[key] })) : [];

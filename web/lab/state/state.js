@@ -10,6 +10,12 @@ export function mergeState(state, { typed = {}, ...values }) {
   return Object.freeze({ ...state, ...values, typed: Object.freeze({ ...Object.fromEntries(kept), ...typed }) });
 }
 
+export const sameList = (a, b) => a.length === b.length && a.every((item, i) => item === b[i]);
+
+// Object.is, so that a box left empty (NaN) does not redraw on every key; a
+// list of names (hide) by its names.
+const same = (a, b) => Object.is(a, b) || (Array.isArray(a) && Array.isArray(b) && sameList(a, b));
+
 const sameTexts = (a, b) => Object.keys(a).length === Object.keys(b).length
   && Object.entries(a).every(([key, text]) => b[key] === text);
 
@@ -20,10 +26,8 @@ export function createState(initial) {
     get: () => state,
     set(patch) {
       const next = mergeState(state, patch);
-      // Object.is, so that a box left empty (NaN) does not redraw on every key.
-      const same = Object.keys(next).every((key) => (key === 'typed'
-        ? sameTexts(state.typed, next.typed) : Object.is(state[key], next[key])));
-      if (same) return;
+      if (Object.keys(next).every((key) => (key === 'typed'
+        ? sameTexts(state.typed, next.typed) : same(state[key], next[key])))) return;
       state = next;
       for (const listener of listeners) listener(state);
     },

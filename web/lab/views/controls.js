@@ -1,7 +1,9 @@
 // Labelled controls for numeric quantities: a slider and a number box kept in
 // sync (drag for a feel, type for a precise value), the unit, and a slot for
 // the core's message when the value breaks a rule. The sliders' keys and
-// drags go through slider-steps.js.
+// drags go through slider-steps.js. A quantity whose initial value is null
+// (an explicit model value) may be left empty: its box then says what it
+// follows instead.
 import { decimalsOf, fixedText, spoken } from './format.js';
 import { hatNodes } from './hats.js';
 import { QUANTITIES } from '../state/quantities.js';
@@ -59,9 +61,13 @@ function buildControl(key, idFor, onInput) {
   box.setAttribute('aria-labelledby', ids.label);
   box.setAttribute('aria-describedby', ids.message);
   // valueAsNumber is NaN for an empty or half-typed box; the state keeps
-  // it, so the band disappears instead of showing the previous value. The
-  // text goes too: certified mode reads a number as typed.
-  box.addEventListener('input', () => onInput(key, box.valueAsNumber, box.value));
+  // it, so the band disappears instead of showing the previous value. An
+  // optional box left empty (not half typed) holds null. The text goes too:
+  // certified mode reads a number as typed.
+  const optional = spec.initial === null;
+  if (optional) box.placeholder = spec.emptyText;
+  const boxValue = () => (optional && box.value === '' && !box.validity.badInput ? null : box.valueAsNumber);
+  box.addEventListener('input', () => onInput(key, boxValue(), box.value));
 
   const control = { key, spec, root, slider: null, box, message, inputs: [box], value: NaN };
   if (spec.slider === false) {
@@ -104,9 +110,9 @@ function syncControl(control, state) {
   // caret and eat a trailing "0" the student is typing. A text the number was
   // typed as (from a link) is shown as typed.
   const typed = state.typed[control.key];
-  if (!Object.is(box.valueAsNumber, value) || (typed !== undefined && box.value !== typed)) {
-    box.value = typed ?? (Number.isNaN(value) ? '' : String(value));
-  }
+  const absent = value === null || Number.isNaN(value);
+  const boxHolds = Object.is(box.valueAsNumber, value) || (value === null && box.value === '');
+  if (!boxHolds || (typed !== undefined && box.value !== typed)) box.value = typed ?? (absent ? '' : String(value));
   if (!slider) return;
   if (spec.rangeKeys) {
     const [min, max] = spec.rangeKeys.map((key) => state[key]);
