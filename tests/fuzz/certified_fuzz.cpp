@@ -93,7 +93,14 @@ void check_band(bool half_widths, Bytes bytes) {
   for (std::size_t i = 0; i < b.a_des.size(); ++i) {
     p.a_des = b.a_des[i];
     const auto at = certified_bounds(accel::IntervalParameterSet::points(p));
-    if (!at.ok()) fail("a band point's request is rejected: " + at.error());
+    // A request beyond the doubles (its torque overflows) has no bounds of
+    // its own; the band encloses it with an infinite outer end instead.
+    if (!at.ok()) {
+      if (!std::isinf(b.a_min[i]) && !std::isinf(b.a_max[i])) {
+        fail("a band point's request is rejected and its ends are finite: " + at.error());
+      }
+      continue;
+    }
     if (!same(at.value().acceleration.lo, b.a_min[i]) ||
         !same(at.value().acceleration.hi, b.a_max[i])) {
       fail("band point " + std::to_string(i) + " differs from certified_bounds at its request");
