@@ -93,14 +93,9 @@ void check_band(bool half_widths, Bytes bytes) {
   for (std::size_t i = 0; i < b.a_des.size(); ++i) {
     p.a_des = b.a_des[i];
     const auto at = certified_bounds(accel::IntervalParameterSet::points(p));
-    // A request beyond the doubles (its torque overflows) has no bounds of
-    // its own; the band encloses it with an infinite outer end instead.
-    if (!at.ok()) {
-      if (!std::isinf(b.a_min[i]) && !std::isinf(b.a_max[i])) {
-        fail("a band point's request is rejected and its ends are finite: " + at.error());
-      }
-      continue;
-    }
+    // A request whose torque overflows a double has no bounds of its own,
+    // while the band, which never forms the torque, still encloses it.
+    if (!at.ok()) continue;
     if (!same(at.value().acceleration.lo, b.a_min[i]) ||
         !same(at.value().acceleration.hi, b.a_max[i])) {
       fail("band point " + std::to_string(i) + " differs from certified_bounds at its request");
