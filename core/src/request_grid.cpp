@@ -21,25 +21,38 @@ struct Decimal {
 };
 
 // The shortest round-trip text of a finite double ("-1.86", "2", "1e-07",
-// "1.5e+20") as a Decimal; it has at most 17 digits, so the mantissa fits.
-Decimal decimal_of(double x) {
+// "1.5e+20") as a Decimal, or nothing where the text spells more digits than
+// the mantissa holds (a large integer written out in full, as 2^65 is).
+std::optional<Decimal> decimal_of(double x) {
   const std::string text = shortest_text(x);
   Decimal d{0, 0};
   std::size_t i = text[0] == '-' ? 1 : 0;
   int fraction_digits = 0;
+  // Zeros are multiplied in only when a nonzero digit follows them, so the
+  // trailing zeros of a long integer part ("100000000000000000000") go to
+  // the exponent and the mantissa keeps at most 17 digits.
+  int zeros = 0;
   bool point = false;
   for (; i < text.size() && text[i] != 'e'; ++i) {
     if (text[i] == '.') {
       point = true;
       continue;
     }
-    d.mantissa = d.mantissa * 10 + (text[i] - '0');
     if (point) ++fraction_digits;
+    if (text[i] == '0') {
+      ++zeros;
+      continue;
+    }
+    for (; zeros >= 0; --zeros) {
+      if (d.mantissa > kExact) return std::nullopt;
+      d.mantissa *= 10;
+    }
+    zeros = 0;
+    d.mantissa += text[i] - '0';
   }
   if (i < text.size()) d.exponent = std::atoi(text.c_str() + i + 1);
-  d.exponent -= fraction_digits;
+  d.exponent += zeros - fraction_digits;
   if (text[0] == '-') d.mantissa = -d.mantissa;
-  for (; d.mantissa != 0 && d.mantissa % 10 == 0; d.mantissa /= 10) ++d.exponent;
   return d;
 }
 
@@ -63,8 +76,11 @@ struct Fraction {
 // The endpoints over one power of ten, each numerator small enough that
 // F (n - 1 - i) + T i stays within 2^53, and the divisor S (n - 1) too.
 std::optional<Fraction> exact_endpoints(double from, double to, std::int64_t steps) {
-  const Decimal f = decimal_of(from);
-  const Decimal t = decimal_of(to);
+  const auto f_text = decimal_of(from);
+  const auto t_text = decimal_of(to);
+  if (!f_text || !t_text) return std::nullopt;
+  const Decimal f = *f_text;
+  const Decimal t = *t_text;
   const int exponent = std::min({f.exponent, t.exponent, 0});
   const std::int64_t limit = kExact / steps;
   const auto numerator_from = scaled(f.mantissa, f.exponent - exponent, limit);
