@@ -1,6 +1,7 @@
 add_library(accel_core
   src/bounds.cpp
   src/certified.cpp
+  src/decimal.cpp
   src/decimal_text.cpp
   src/expansion.cpp
   src/filter.cpp

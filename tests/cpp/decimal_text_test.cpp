@@ -81,6 +81,66 @@ TEST(DecimalInterval, RandomDecimalsGetTheirTightestInterval) {
   }
 }
 
+TEST(DecimalInterval, ExponentsAtTheEdgesOfTheDoubleRange) {
+  std::mt19937_64 rng(13);
+  for (int i = 0; i < 5'000; ++i) {
+    std::string text(rng() % 2, '-');
+    const int digits = 1 + static_cast<int>(rng() % 40);
+    for (int d = 0; d < digits; ++d) text += static_cast<char>('1' + rng() % 9);
+    const int edge = rng() % 2 ? 308 : -324;
+    text += 'e' + std::to_string(edge - digits + 1 + static_cast<int>(rng() % 7) - 3);
+    expect_tightest_around(text);
+  }
+}
+
+// The exact decimal of a rational with a power-of-two denominator.
+std::string decimal_text_of(const mpq_class& q) {
+  mpz_class n = q.get_num();
+  const mpz_class d = q.get_den();
+  int shift = 0;
+  for (mpz_class one = 1; (one << shift) < d; ++shift) {
+  }
+  mpz_class five;
+  mpz_ui_pow_ui(five.get_mpz_t(), 5, static_cast<unsigned long>(shift));
+  n *= five;
+  return n.get_str() + "e-" + std::to_string(shift);
+}
+
+TEST(DecimalInterval, DigitsFarBeyondADoublesDecideOnlyBySign) {
+  // The midpoints between neighbouring doubles, then a hair above and below
+  // them at the 2000th digit: only the sticky tail tells the sides apart.
+  for (const double x : {1.0, 0.1, 1e-310, 5e-324, 1.7976931348623155e308, 123456.789}) {
+    const double next = std::nextafter(x, kInf);
+    const mpq_class middle = (mpq_class(x) + mpq_class(next)) / 2;
+    const std::string exact = decimal_text_of(middle);
+    const auto e = exact.find('e');
+    const std::string digits = exact.substr(0, e);
+    const long long exponent = std::stoll(exact.substr(e + 1));
+    const auto pad = static_cast<long long>(2000 - digits.size());
+    const std::string padding(static_cast<std::size_t>(pad - 1), '0');
+    const std::string above = digits + padding + "1e" + std::to_string(exponent - pad);
+    const std::string below_digits = mpz_class(mpz_class(digits) - 1).get_str();
+    const std::string below = below_digits + std::string(static_cast<std::size_t>(pad), '9') + "e" +
+                              std::to_string(exponent - pad);
+    for (const std::string& text : {exact, above, below}) {
+      expect_tightest_around(text);
+      expect_tightest_around("-" + text);
+    }
+  }
+}
+
+TEST(DecimalInterval, ExtremeExponentsAreDecidedWithoutExpandingThem) {
+  EXPECT_EQ(decimal_interval("1e309").value().lo, kMax);
+  EXPECT_EQ(decimal_interval("1e309").value().hi, kInf);
+  EXPECT_EQ(decimal_interval("9.99e-325").value().lo, 0);
+  EXPECT_EQ(decimal_interval("9.99e-325").value().hi, kTiny);
+  const std::string many_digits(5000, '7');
+  EXPECT_EQ(decimal_interval(many_digits + "e-100000").value().hi, kTiny);
+  EXPECT_EQ(decimal_interval(many_digits + "e100000").value().lo, kMax);
+  expect_tightest_around(many_digits + "e-5300");
+  expect_tightest_around("0." + std::string(400, '0') + many_digits);
+}
+
 // down <= x < down + 10^-k and up - 10^-k < x <= up, all exact.
 void expect_outward(double x, int k) {
   mpz_class scale;
