@@ -1,6 +1,6 @@
 // Native throughput of the core's batch APIs (sweep_band, trajectory_bounds,
 // certified_sweep_band) against a hand-written loop of the lesson's
-// four-quotient formula, compiled with the same flags. Before timing, main()
+// formula in its error form, compiled with the same flags. Before timing, main()
 // checks that the core and the loops return the same doubles, so the figures
 // compare the same work.
 #include <benchmark/benchmark.h>
@@ -34,18 +34,31 @@ const ModelFamily kFamily = resolve_family(kLesson).value();
 constexpr double kFrom = 0.5, kTo = 2.5;
 
 // The deliberate second copy of the formula: the baseline, written as one
-// would from the lesson, with all four quotients, and no validation.
+// would from the lesson, with all four quotients, and no validation. N =
+// Jhat a_des + (Bhat - B) v + d, its error form, at the B and d that make it
+// least and greatest; the worst error is ((Jhat - J) a_des + (Bhat - B) v +
+// d) / J at the J each extreme takes, by the sign of its N.
 struct HandSample {
-  double torque, a_min, a_max;
+  double torque, a_min, a_max, worst_error;
 };
 
 HandSample hand_bound(const ModelFamily& f, double v, double a_des) {
   const double tau = f.j_hat * a_des + f.b_hat * v;
-  const double n_min = tau + std::min(-f.damping.lo * v, -f.damping.hi * v) + f.disturbance.lo;
-  const double n_max = tau + std::max(-f.damping.lo * v, -f.damping.hi * v) + f.disturbance.hi;
+  const double w_lo = f.damping_mismatch.lo * v;
+  const double w_hi = f.damping_mismatch.hi * v;
+  const double r_min = std::min(w_lo, w_hi) + f.disturbance.lo;
+  const double r_max = std::max(w_lo, w_hi) + f.disturbance.hi;
+  const double n_min = f.j_hat * a_des + r_min;
+  const double n_max = f.j_hat * a_des + r_max;
   const double q[4] = {n_min / f.inertia.lo, n_min / f.inertia.hi, n_max / f.inertia.lo,
                        n_max / f.inertia.hi};
-  return {tau, std::min({q[0], q[1], q[2], q[3]}), std::max({q[0], q[1], q[2], q[3]})};
+  // Jhat - J as the family holds it: -rJ and rJ exactly.
+  const double j_below = n_min >= 0 ? f.inertia.hi : f.inertia.lo;
+  const double j_above = n_max >= 0 ? f.inertia.lo : f.inertia.hi;
+  const double below = (n_min >= 0 ? f.inertia_mismatch.lo : f.inertia_mismatch.hi) * a_des + r_min;
+  const double above = (n_max >= 0 ? f.inertia_mismatch.hi : f.inertia_mismatch.lo) * a_des + r_max;
+  return {tau, std::min({q[0], q[1], q[2], q[3]}), std::max({q[0], q[1], q[2], q[3]}),
+          std::max(std::abs(below / j_below), std::abs(above / j_above))};
 }
 
 struct HandBand {
@@ -79,8 +92,7 @@ HandTrajectory hand_trajectory(const ModelFamily& f, const std::vector<double>& 
     out.torque[i] = sample.torque;
     out.a_min[i] = sample.a_min;
     out.a_max[i] = sample.a_max;
-    out.worst_error[i] =
-        std::max(std::abs(sample.a_min - a_des[i]), std::abs(sample.a_max - a_des[i]));
+    out.worst_error[i] = sample.worst_error;
   }
   return out;
 }

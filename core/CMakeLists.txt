@@ -5,6 +5,7 @@ add_library(accel_core
   src/decimal_text.cpp
   src/expansion.cpp
   src/filter.cpp
+  src/messages.cpp
   src/number_text.cpp
   src/parameters.cpp
   src/request_grid.cpp

@@ -26,6 +26,9 @@ add_dependencies(cli_certified_test accel-bounds)
 # Certified bounds against an exact rational reference (GMP).
 accel_test(certified_test cpp/certified_test.cpp)
 target_link_libraries(certified_test PRIVATE gmpxx gmp)
+# The plain bound's error bounds against the same reference.
+accel_test(accuracy_test cpp/accuracy_test.cpp)
+target_link_libraries(accuracy_test PRIVATE gmpxx gmp)
 accel_test(decimal_text_test cpp/decimal_text_test.cpp)
 target_link_libraries(decimal_text_test PRIVATE gmpxx gmp)
 accel_test(number_text_test cpp/number_text_test.cpp)

@@ -2,77 +2,152 @@
 
 #include <algorithm>
 #include <cmath>
-#include <concepts>
 #include <limits>
 #include <string>
 #include <string_view>
 
 #include "accel/number_text.hpp"
+#include "expansion.hpp"
+#include "messages.hpp"
 #include "request_grid.hpp"
+#include "validation.hpp"
 
 namespace accel {
 namespace {
 
-// A broken rule reads "<rule>, got <value>", e.g. "rJ must be >= 0, got -0.1".
-// Its text is made only when it is broken: every call checks a dozen rules,
-// and making their strings up front cost a hundred times the bound itself.
-std::optional<InputError> unless(bool holds, std::string_view rule, double value) {
-  if (holds) return std::nullopt;
-  std::string message(rule);
-  message.append(", got ").append(shortest_text(value));
-  return InputError{message};
+using messages::absolute;
+using messages::beyond;
+using messages::broken;
+using messages::combined;
+using messages::Inputs;
+using messages::Join;
+using messages::kNonnegative;
+using messages::kPositive;
+using messages::kWithinRange;
+using messages::must;
+using messages::not_finite;
+using messages::Quantity;
+using P = ParameterSet;
+using Field = std::optional<double> P::*;
+
+constexpr double kUnit = 0x1p-53;                                    // u
+constexpr double kTiny = std::numeric_limits<double>::denorm_min();  // eta
+
+bool finite(double x) { return std::isfinite(x); }
+
+// The quantities of a case as messages name them (validation.hpp), in the
+// form the box and the command were given in.
+class Quantities {
+ public:
+  explicit Quantities(const Inputs& in) : in_(in), ranges_(in.ranges()) {}
+
+  [[nodiscard]] Quantity input(Field f) const { return in_.input(f); }
+  [[nodiscard]] Quantity j_min() const {
+    return ranges_ ? input(&P::j_min) : difference("J_min", &P::j_hat, &P::r_j, Join::minus);
+  }
+  [[nodiscard]] Quantity j_max() const {
+    return ranges_ ? input(&P::j_max) : difference("J_max", &P::j_hat, &P::r_j, Join::plus);
+  }
+  [[nodiscard]] Quantity b_min() const {
+    return ranges_ ? input(&P::b_min) : difference("B_min", &P::b_hat, &P::r_b, Join::minus);
+  }
+  [[nodiscard]] Quantity b_max() const {
+    return ranges_ ? input(&P::b_max) : difference("B_max", &P::b_hat, &P::r_b, Join::plus);
+  }
+  [[nodiscard]] Quantity product(Field x, Field y) const {
+    return combined("", {{Join::first, input(x)}, {Join::times, input(y)}});
+  }
+  [[nodiscard]] Quantity torque() const {
+    return combined("tau", {{Join::first, product(&P::j_hat, &P::a_des)},
+                            {Join::plus, product(&P::b_hat, &P::velocity)}});
+  }
+
+  // The W v term of N at one end: W v is least for N_min, greatest for N_max.
+  [[nodiscard]] Quantity w_v(End end) const {
+    const Quantity v = input(&P::velocity);
+    if (!nominal()) return combined("", {{Join::first, damping_at(end)}, {Join::times, v}});
+    if (!ranges_) return combined("", {{Join::first, input(&P::r_b)}, {Join::times, absolute(v)}});
+    const Quantity w =
+        combined("", {{Join::first, input(&P::b_hat)}, {Join::minus, damping_at(end)}});
+    return combined("", {{Join::first, w}, {Join::times, v}});
+  }
+  // N at one end, as the lesson's error form: Jhat a_des + (Bhat - B) v + d,
+  // or tau - B v + d for a given torque.
+  [[nodiscard]] Quantity numerator(End end) const {
+    const bool low = end == End::min;
+    const Quantity t0 = nominal() ? product(&P::j_hat, &P::a_des) : input(&P::torque);
+    const Join w_join = !nominal() ? Join::minus : (!ranges_ && low ? Join::minus : Join::plus);
+    const Join d_join = !ranges_ && low ? Join::minus : Join::plus;
+    const Quantity d = input(ranges_ && low ? &P::d_min : &P::d_max);
+    return combined(low ? "N_min" : "N_max", {{Join::first, t0}, {w_join, w_v(end)}, {d_join, d}});
+  }
+  // a_min = N_min / J_max for N_min >= 0, else N_min / J_min; a_max the other way.
+  [[nodiscard]] Quantity acceleration(End end, bool numerator_nonnegative) const {
+    const bool low = end == End::min;
+    const Quantity j = (low == numerator_nonnegative) ? j_max() : j_min();
+    return combined(low ? "a_min" : "a_max",
+                    {{Join::first, numerator(end)}, {Join::divided_by, j}});
+  }
+
+ private:
+  [[nodiscard]] bool nominal() const { return in_.values().a_des.has_value(); }
+  // The B that makes W v least at N_min: B_max for v >= 0, else B_min.
+  [[nodiscard]] Quantity damping_at(End end) const {
+    const bool b_max = (end == End::min) == (*in_.values().velocity >= 0);
+    return b_max ? this->b_max() : b_min();
+  }
+  [[nodiscard]] Quantity difference(std::string symbol, Field x, Field y, Join join) const {
+    return combined(std::move(symbol), {{Join::first, input(x)}, {join, input(y)}});
+  }
+
+  const Inputs& in_;
+  bool ranges_;
+};
+
+// The parameters a family and a command came from, for messages: with
+// half-widths rJ, rB and D are the mismatches' upper ends exactly.
+ParameterSet parameters_of(const ModelFamily& f, std::optional<Command> c = std::nullopt) {
+  ParameterSet p;
+  p.j_hat = f.j_hat;
+  p.b_hat = f.b_hat;
+  if (f.form == BoxForm::half_widths) {
+    p.r_j = f.inertia_mismatch.hi;
+    p.r_b = f.damping_mismatch.hi;
+  } else {
+    p.j_min = f.inertia.lo;
+    p.j_max = f.inertia.hi;
+    p.b_min = f.damping.lo;
+    p.b_max = f.damping.hi;
+    p.d_min = f.disturbance.lo;
+  }
+  p.d_max = f.disturbance.hi;
+  if (c) {
+    p.velocity = c->velocity;
+    if (c->a_des) {
+      p.a_des = c->a_des;
+    } else {
+      p.torque = c->torque;
+    }
+  }
+  return p;
 }
 
-// The same for a rule whose text is composed, e.g. to quote a number.
-template <std::invocable RuleText>
-std::optional<InputError> unless(bool holds, RuleText rule, double value) {
-  if (holds) return std::nullopt;
-  return unless(false, rule(), value);
-}
-
-std::optional<InputError> unless_finite(std::string_view name, double value) {
-  return unless(
-      std::isfinite(value), [&] { return std::string(name).append(" must be finite"); }, value);
-}
-
-template <typename... Checks>
-std::optional<InputError> first_broken(Checks... checks) {
-  std::optional<InputError> broken;
-  // Fold over the checks in order, keeping the first that failed.
-  ((broken = broken ? broken : checks()), ...);
-  return broken;
-}
-
-std::optional<InputError> check_range(std::string_view lo_name, std::string_view hi_name,
-                                      Interval range) {
-  return first_broken([&] { return unless_finite(lo_name, range.lo); },
-                      [&] { return unless_finite(hi_name, range.hi); },
-                      [&] {
-                        return unless(
-                            range.lo <= range.hi,
-                            [&] {
-                              std::string rule(hi_name);
-                              rule.append(" must be >= ").append(lo_name).append(" = ");
-                              return rule.append(shortest_text(range.lo));
-                            },
-                            range.hi);
-                      });
-}
-
+// Quantities for messages are made only for a broken rule: making them for
+// every call cost more than the bound itself.
 std::optional<InputError> check_model(const JointModel& model) {
-  return first_broken(
-      [&] { return unless_finite("actual J", model.inertia); },
-      [&] { return unless_finite("actual B", model.damping); },
-      [&] { return unless_finite("actual d", model.disturbance); },
-      [&] { return unless(model.inertia > 0, "actual J must be > 0", model.inertia); },
-      [&] { return unless(model.damping >= 0, "actual B must be >= 0", model.damping); });
+  const auto j = [&] { return messages::value("actual J", "j", model.inertia); };
+  const auto b = [&] { return messages::value("actual B", "b", model.damping); };
+  if (!finite(model.inertia)) return not_finite(j(), model.inertia);
+  if (!finite(model.damping)) return not_finite(b(), model.damping);
+  if (!finite(model.disturbance)) {
+    return not_finite(messages::value("actual d", "d", model.disturbance), model.disturbance);
+  }
+  if (!(model.inertia > 0)) return must(j(), "> 0");
+  if (!(model.damping >= 0)) return must(b(), ">= 0");
+  return std::nullopt;
 }
 
 bool contains(Interval range, double value) { return range.lo <= value && value <= range.hi; }
-
-double acceleration_of(const JointModel& model, double torque, double velocity) {
-  return (torque - model.damping * velocity + model.disturbance) / model.inertia;
-}
 
 // -1 gives the lower end, +1 the upper end exactly, 0 the centre.
 double at_position(Interval range, double position) {
@@ -84,35 +159,45 @@ double at_position(Interval range, double position) {
   return std::clamp(centre + position * half_width, range.lo, range.hi);
 }
 
-// The request a at which a numerator endpoint Jhat a + Bhat v + offset is zero,
-// offset being that endpoint's value at zero torque.
-double zero_crossing(const ModelFamily& family, double velocity, double offset) {
-  return -(family.b_hat * velocity + offset) / family.j_hat;
-}
-
 // How far a computed zero crossing may lie from the exact one: a few roundings
 // of the largest term that enters it. A grid point within this of a kink is
-// that kink, so the band holds it once (-0.3, not also -0.30000000000000004).
+// that kink, so the band holds it once (0.3, not also 0.30000000000000004).
 double crossing_slack(const ModelFamily& family, double velocity) {
-  const double damping = std::max(std::abs(family.damping.lo), std::abs(family.damping.hi));
-  const double disturbance =
-      std::max(std::abs(family.disturbance.lo), std::abs(family.disturbance.hi));
-  const double terms =
-      std::abs(family.b_hat * velocity) + damping * std::abs(velocity) + disturbance;
+  const Interval w = family.damping_mismatch;
+  const double terms = std::max(std::abs(w.lo), std::abs(w.hi)) * std::abs(velocity) +
+                       std::max(std::abs(family.disturbance.lo), std::abs(family.disturbance.hi));
   return 8 * std::numeric_limits<double>::epsilon() * terms / family.j_hat;
 }
 
-// The evenly spaced requests and the kinks between them, in order. The grid
-// is sorted already (rounding is monotone), so each kink goes in at its place
-// instead of sorting the whole.
+// The request a = -(W v + d)/Jhat where an end of N = Jhat a + W v + d is
+// zero, with W v + d summed without rounding error (error-free
+// transformations, expansion.hpp) so that one rounding remains before the
+// division: the kink of the default box is 0.3, the double nearest
+// 0.1 + 0.2, not the rounded sum 0.30000000000000004.
+double zero_crossing(const ModelFamily& family, double w, double velocity, double d) {
+  const double product = w * velocity;
+  if (!exact::within_window(w, velocity, product)) return -(product + d) / family.j_hat;
+  const auto [p, p_error] = exact::two_product(w, velocity);
+  const auto [sum, sum_error] = exact::two_sum(p, d);
+  return -(sum + (sum_error + p_error)) / family.j_hat;
+}
+
+// The evenly spaced requests (request_grid.hpp) and the kinks between them,
+// in order. The grid is sorted already, so each kink goes in at its place
+// instead of sorting the whole. N_min and N_max are Jhat a + (W v + d), zero
+// at a = -(W v + d)/Jhat.
 std::vector<double> band_requests(const ModelFamily& family, double velocity,
                                   const SweepRange& range) {
   std::vector<double> a_des = request_grid(range.from, range.to, range.points);
   a_des.reserve(range.points + 2);
-  const Interval zero_torque_numerator = numerator_range(family, 0, velocity);
+  const Interval w = family.damping_mismatch;
+  const Interval d = family.disturbance;
+  // N_min takes W's end that makes W v least, N_max the other.
+  const double w_min = velocity >= 0 ? w.lo : w.hi;
+  const double w_max = velocity >= 0 ? w.hi : w.lo;
   const double slack = crossing_slack(family, velocity);
-  for (const double kink : {zero_crossing(family, velocity, zero_torque_numerator.lo),
-                            zero_crossing(family, velocity, zero_torque_numerator.hi)}) {
+  for (const double kink : {zero_crossing(family, w_min, velocity, d.lo),
+                            zero_crossing(family, w_max, velocity, d.hi)}) {
     if (!(kink > range.from && kink < range.to)) continue;
     const auto at = std::lower_bound(a_des.begin(), a_des.end(), kink);
     const bool on_grid = *at - kink <= slack || kink - *(at - 1) <= slack;
@@ -123,83 +208,213 @@ std::vector<double> band_requests(const ModelFamily& family, double velocity,
   return a_des;
 }
 
-InputError out_of_range_at(double a_des) {
-  return InputError{"the band is out of double range at a_des = " + shortest_text(a_des)};
+// A band's request as the sweep's: from and to take the place of aDes.
+InputError at_band_request(double a_des, const InputError& error) {
+  InputError out{"the band at a_des = " + shortest_text(a_des) + ": " + error.message, {}};
+  for (const std::string& key : error.keys) {
+    if (key != "aDes") out.keys.push_back(key);
+  }
+  out.keys.insert(out.keys.end(), {"from", "to"});
+  return out;
 }
 
+// The sweep's count rules, for an int or a JS number alike.
 std::optional<InputError> check_points(double points) {
-  return first_broken(
-      [&] { return unless(points >= 2, "sweep points must be >= 2", points); },
-      [&] {
-        return unless(
-            points <= kMaxSweepPoints,
-            [] { return "sweep points must be <= " + std::to_string(kMaxSweepPoints); }, points);
-      });
+  const auto quantity = [&] { return messages::value("sweep points", "points", points); };
+  if (!(points >= 2)) return must(quantity(), ">= 2");
+  if (!(points <= kMaxSweepPoints))
+    return must(quantity(), "<= " + std::to_string(kMaxSweepPoints));
+  return std::nullopt;
+}
+
+// Why the band has no a_min or a_max at one request: that request's own error.
+InputError band_error(const ModelFamily& family, double velocity, double a_des) {
+  const auto command = nominal_command(family, velocity, a_des);
+  return at_band_request(a_des, command.ok()
+                                    ? acceleration_bounds(family, command.value()).input_error()
+                                    : command.input_error());
+}
+
+// Why a bound has no value: every quantity it reports within the largest
+// double, each named at its first step beyond it (validation.hpp, stage 5).
+// N and a carry a non-finite step through, so they are all there is to check.
+InputError bounds_error(const ModelFamily& family, const Command& command,
+                        const AccelerationBounds& bounds, double w_v_min, double w_v_max) {
+  const ParameterSet parameters = parameters_of(family, command);
+  const Inputs in(parameters);
+  const Quantities q(in);
+  const std::array<std::pair<End, Interval>, 2> ends{
+      {{End::min, {w_v_min, bounds.numerator.lo}}, {End::max, {w_v_max, bounds.numerator.hi}}}};
+  for (const auto& [end, values] : ends) {
+    if (!finite(values.lo)) return beyond(q.w_v(end));
+    if (!finite(values.hi)) return beyond(q.numerator(end));
+  }
+  if (!finite(bounds.acceleration.lo)) {
+    return beyond(q.acceleration(End::min, bounds.numerator.lo >= 0));
+  }
+  if (!finite(bounds.acceleration.hi)) {
+    return beyond(q.acceleration(End::max, bounds.numerator.hi >= 0));
+  }
+  const double a_des = *command.a_des;
+  const bool low = !finite(bounds.acceleration.lo - a_des);
+  const Quantity end = messages::named(
+      low ? "a_min" : "a_max",
+      messages::value("", "", low ? bounds.acceleration.lo : bounds.acceleration.hi));
+  Quantity difference = combined("", {{Join::first, end}, {Join::minus, q.input(&P::a_des)}});
+  // a_des is among a_min's keys already, through Jhat a_des.
+  difference.keys = q.acceleration(low ? End::min : End::max,
+                                   (low ? bounds.numerator.lo : bounds.numerator.hi) >= 0)
+                        .keys;
+  return beyond(messages::named("worst error", absolute(difference)));
 }
 
 }  // namespace
 
-Result<ModelFamily> family_from_half_widths(const HalfWidths& w) {
-  const ModelFamily family{w.j_hat,
-                           w.b_hat,
-                           {w.j_hat - w.r_j, w.j_hat + w.r_j},
-                           {w.b_hat - w.r_b, w.b_hat + w.r_b},
-                           {-w.d_max, w.d_max}};
-  const auto broken = first_broken(
-      [&] { return unless_finite("Jhat", w.j_hat); },
-      [&] { return unless_finite("Bhat", w.b_hat); }, [&] { return unless_finite("rJ", w.r_j); },
-      [&] { return unless_finite("rB", w.r_b); }, [&] { return unless_finite("D", w.d_max); },
-      [&] { return unless(w.r_j >= 0, "rJ must be >= 0", w.r_j); },
-      [&] { return unless(w.r_b >= 0, "rB must be >= 0", w.r_b); },
-      [&] { return unless(w.d_max >= 0, "D must be >= 0", w.d_max); },
-      [&] {
-        return unless(family.inertia.lo > 0, "J_min = Jhat - rJ must be > 0", family.inertia.lo);
-      },
-      [&] {
-        return unless(family.damping.lo >= 0, "B_min = Bhat - rB must be >= 0", family.damping.lo);
-      },
-      [&] { return unless_finite("J_max = Jhat + rJ", family.inertia.hi); },
-      [&] { return unless_finite("B_max = Bhat + rB", family.damping.hi); });
-  if (broken) return *broken;
-  return family_from_ranges(family);
+namespace validation {
+
+std::optional<InputError> finite_inputs(const Inputs& in) {
+  for (const ParameterName& name : parameter_names()) {
+    const auto& x = in.values().*name.field;
+    if (x && !finite(*x)) return not_finite(in.input(name.field), *x);
+  }
+  return std::nullopt;
 }
 
-Result<ModelFamily> family_from_ranges(const ModelFamily& f) {
-  const auto broken =
-      first_broken([&] { return unless_finite("Jhat", f.j_hat); },
-                   [&] { return unless_finite("Bhat", f.b_hat); },
-                   [&] { return check_range("J_min", "J_max", f.inertia); },
-                   [&] { return check_range("B_min", "B_max", f.damping); },
-                   [&] { return check_range("d_min", "d_max", f.disturbance); },
-                   [&] { return unless(f.inertia.lo > 0, "J_min must be > 0", f.inertia.lo); },
-                   [&] { return unless(f.damping.lo >= 0, "B_min must be >= 0", f.damping.lo); },
-                   [&] { return unless(f.j_hat > 0, "Jhat must be > 0", f.j_hat); },
-                   [&] { return unless(f.b_hat >= 0, "Bhat must be >= 0", f.b_hat); });
-  if (broken) return *broken;
+Result<ModelFamily> family(const Inputs& in) {
+  if (auto broken_input = finite_inputs(in)) return *broken_input;
+  const ParameterSet& p = in.values();
+  const Quantities q(in);
+  const auto input = [](Field f) { return [f](const Inputs& i) { return i.input(f); }; };
+  if (in.ranges()) {
+    const ModelFamily f{*p.j_hat,
+                        *p.b_hat,
+                        {*p.j_min, *p.j_max},
+                        {*p.b_min, *p.b_max},
+                        {*p.d_min, *p.d_max},
+                        {*p.j_hat - *p.j_max, *p.j_hat - *p.j_min},
+                        {*p.b_hat - *p.b_max, *p.b_hat - *p.b_min},
+                        BoxForm::ranges};
+    // Rounding to doubles keeps the order of decimals, so an ordering that
+    // fails at a certified corner fails for the numbers as typed too.
+    const auto ordered = [&](Field hi, Field lo, const char* lo_key) -> std::optional<InputError> {
+      if (*(p.*hi) >= *(p.*lo)) return std::nullopt;
+      const Quantity lower = q.input(lo);
+      return must(q.input(hi), ">= " + lower.symbol + " = " + lower.value, {lo_key});
+    };
+    if (auto e = ordered(&P::j_max, &P::j_min, "jMin")) return *e;
+    if (auto e = ordered(&P::b_max, &P::b_min, "bMin")) return *e;
+    if (auto e = ordered(&P::d_max, &P::d_min, "dMin")) return *e;
+    if (!(f.inertia.lo > 0)) return broken(in, kPositive, input(&P::j_min));
+    if (!(f.damping.lo >= 0)) return broken(in, kNonnegative, input(&P::b_min));
+    if (!(f.j_hat > 0)) return broken(in, kPositive, input(&P::j_hat));
+    if (!(f.b_hat >= 0)) return broken(in, kNonnegative, input(&P::b_hat));
+    return f;
+  }
+  const double j_hat = *p.j_hat, b_hat = *p.b_hat;
+  const double r_j = *p.r_j, r_b = *p.r_b, d_max = *p.d_max;
+  const ModelFamily f{j_hat,
+                      b_hat,
+                      {j_hat - r_j, j_hat + r_j},
+                      {b_hat - r_b, b_hat + r_b},
+                      {-d_max, d_max},
+                      {-r_j, r_j},
+                      {-r_b, r_b},
+                      BoxForm::half_widths};
+  if (!(r_j >= 0)) return broken(in, kNonnegative, input(&P::r_j));
+  if (!(r_b >= 0)) return broken(in, kNonnegative, input(&P::r_b));
+  if (!(d_max >= 0)) return broken(in, kNonnegative, input(&P::d_max));
+  const auto derived = [](auto quantity) {
+    return [quantity](const Inputs& i) { return (Quantities(i).*quantity)(); };
+  };
+  if (!(f.inertia.lo > 0)) return broken(in, kPositive, derived(&Quantities::j_min));
+  if (!(f.damping.lo >= 0)) return broken(in, kNonnegative, derived(&Quantities::b_min));
+  if (!finite(f.inertia.hi)) return broken(in, kWithinRange, derived(&Quantities::j_max));
+  if (!finite(f.damping.hi)) return broken(in, kWithinRange, derived(&Quantities::b_max));
   return f;
 }
 
-Result<Command> nominal_command(const ModelFamily& family, double velocity, double a_des) {
-  const double torque = nominal_torque(family, velocity, a_des);
-  const auto broken = first_broken(
-      [&] { return unless_finite("v", velocity); }, [&] { return unless_finite("a_des", a_des); },
-      [&] { return unless_finite("tau = Jhat a_des + Bhat v", torque); });
-  if (broken) return *broken;
+Result<Command> command(const Inputs& in, const ModelFamily& family) {
+  if (auto broken_input = finite_inputs(in)) return *broken_input;
+  const ParameterSet& p = in.values();
+  const double velocity = *p.velocity;
+  if (!p.a_des) return Command{velocity, *p.torque, std::nullopt};
+  const double a_des = *p.a_des;
+  const double request_term = family.j_hat * a_des;
+  const double damping_term = family.b_hat * velocity;
+  const double torque = request_term + damping_term;
+  const auto product = [](Field x, Field y) {
+    return [x, y](const Inputs& i) { return Quantities(i).product(x, y); };
+  };
+  if (!finite(request_term)) return broken(in, kWithinRange, product(&P::j_hat, &P::a_des));
+  if (!finite(damping_term)) return broken(in, kWithinRange, product(&P::b_hat, &P::velocity));
+  if (!finite(torque)) {
+    return broken(in, kWithinRange, [](const Inputs& i) { return Quantities(i).torque(); });
+  }
   return Command{velocity, torque, a_des};
 }
 
+}  // namespace validation
+
+Result<ModelFamily> family_from_half_widths(const HalfWidths& w) {
+  ParameterSet p;
+  p.j_hat = w.j_hat;
+  p.b_hat = w.b_hat;
+  p.r_j = w.r_j;
+  p.r_b = w.r_b;
+  p.d_max = w.d_max;
+  return validation::family(Inputs(p));
+}
+
+Result<ModelFamily> family_from_ranges(const BoxRanges& r) {
+  ParameterSet p;
+  p.j_hat = r.j_hat;
+  p.b_hat = r.b_hat;
+  p.j_min = r.inertia.lo;
+  p.j_max = r.inertia.hi;
+  p.b_min = r.damping.lo;
+  p.b_max = r.damping.hi;
+  p.d_min = r.disturbance.lo;
+  p.d_max = r.disturbance.hi;
+  return validation::family(Inputs(p));
+}
+
+Result<Command> nominal_command(const ModelFamily& family, double velocity, double a_des) {
+  ParameterSet p;
+  p.j_hat = family.j_hat;
+  p.b_hat = family.b_hat;
+  p.velocity = velocity;
+  p.a_des = a_des;
+  return validation::command(Inputs(p), family);
+}
+
 Result<Command> applied_torque(double velocity, double torque) {
-  const auto broken = first_broken([&] { return unless_finite("v", velocity); },
-                                   [&] { return unless_finite("tau", torque); });
-  if (broken) return *broken;
+  ParameterSet p;
+  p.velocity = velocity;
+  p.torque = torque;
+  if (auto broken_input = validation::finite_inputs(Inputs(p))) return *broken_input;
   return Command{velocity, torque, std::nullopt};
 }
 
 Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const Command& command) {
+  const double v = command.velocity;
+  // W = Bhat - B under the nominal command, -B for a given torque.
+  const Interval w =
+      command.a_des ? family.damping_mismatch : Interval{-family.damping.hi, -family.damping.lo};
+  const double t0 = command.a_des ? family.j_hat * *command.a_des : command.torque;
   AccelerationBounds bounds{};
   bounds.torque = command.torque;
-  bounds.numerator = numerator_range(family, command.torque, command.velocity);
-  bounds.acceleration = acceleration_range(family, bounds.numerator);
+  bool worst_in_error_form = true;
+  if (command.a_des) {  // the trajectory's evaluation, for the same bits
+    const NominalBound b = nominal_bound(family, v, *command.a_des);
+    bounds.numerator = b.numerator;
+    bounds.acceleration = b.acceleration;
+    worst_in_error_form = finite(b.worst_error);
+    bounds.worst_error =
+        worst_in_error_form ? b.worst_error : direct_worst_error(b.acceleration, *command.a_des);
+  } else {
+    bounds.numerator = numerator_range(t0, error_terms(w, family.disturbance, v));
+    bounds.acceleration = acceleration_range(family, bounds.numerator);
+  }
   int index = 0;
   for (const End n : {End::min, End::max}) {
     for (const End j : {End::min, End::max}) {
@@ -210,26 +425,72 @@ Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const 
                                     value == bounds.acceleration.hi};
     }
   }
-  const auto broken = first_broken([&] { return unless_finite("N_min", bounds.numerator.lo); },
-                                   [&] { return unless_finite("N_max", bounds.numerator.hi); },
-                                   [&] { return unless_finite("a_min", bounds.acceleration.lo); },
-                                   [&] { return unless_finite("a_max", bounds.acceleration.hi); });
-  if (broken) return InputError{broken->message + " (out of double range)"};
+
+  const double w_v_min = std::min(w.lo * v, w.hi * v);
+  const double w_v_max = std::max(w.lo * v, w.hi * v);
+  if (!finite(w_v_min) || !finite(w_v_max) || !finite(bounds.acceleration.lo) ||
+      !finite(bounds.acceleration.hi) || (bounds.worst_error && !finite(*bounds.worst_error))) {
+    return bounds_error(family, command, bounds, w_v_min, w_v_max);
+  }
+
+  // The bounds on their rounding errors (bounds.hpp, Accuracy), each term
+  // scaled before it is summed so that the sum cannot overflow.
+  const double j_min = family.inertia.lo;
+  const auto scaled_sum = [](double k, std::initializer_list<double> terms) {
+    double sum = 0;
+    for (const double t : terms) sum += k * kUnit * std::abs(t);
+    return sum;
+  };
+  const std::array<double, 2> w_v_end{w_v_min, w_v_max};
+  const std::array<double, 2> d_end{family.disturbance.lo, family.disturbance.hi};
+  std::array<double, 2> numerator_error{};
+  std::array<double, 2> acceleration_error{};
+  for (std::size_t e = 0; e < 2; ++e) {
+    numerator_error[e] = scaled_sum(5, {t0, w_v_end[e], d_end[e]}) + 2 * kTiny;
+    acceleration_error[e] =
+        (scaled_sum(8, {t0, w_v_end[e], d_end[e]}) + 3 * kTiny) / j_min + 2 * kTiny;
+  }
+  bounds.accuracy.numerator = {numerator_error[0], numerator_error[1]};
+  bounds.accuracy.acceleration = {acceleration_error[0], acceleration_error[1]};
   if (command.a_des) {
-    bounds.worst_error = worst_error(bounds.acceleration, *command.a_des);
+    const double a_des = *command.a_des;
+    const Interval m = family.inertia_mismatch;
+    const double request = std::max(std::abs(m.lo), std::abs(m.hi)) * a_des;
+    double worst_terms = 0;
+    for (std::size_t e = 0; e < 2; ++e) {
+      worst_terms = std::max(worst_terms, scaled_sum(16, {request, w_v_end[e], d_end[e]}));
+    }
+    // Where worst_error fell back on a - a_des: the ends' errors and one rounding.
+    bounds.accuracy.worst_error = worst_in_error_form
+                                      ? (worst_terms + 4 * kTiny) / j_min + 2 * kTiny
+                                      : std::max(acceleration_error[0], acceleration_error[1]) +
+                                            2 * kUnit * *bounds.worst_error + kTiny;
   }
   return bounds;
 }
 
 Result<ModelResponse> model_response(const ModelFamily& family, const Command& command,
                                      const JointModel& model) {
-  if (auto broken = check_model(model)) return *broken;
+  if (auto broken_model = check_model(model)) return *broken_model;
+  const double v = command.velocity;
   ModelResponse response{};
-  response.acceleration = acceleration_of(model, command.torque, command.velocity);
-  if (auto broken = unless_finite("actual a", response.acceleration)) {
-    return InputError{broken->message + " (out of double range)"};
+  response.acceleration =
+      command.a_des ? model_acceleration(family, model, v, *command.a_des)
+                    : (command.torque + (model.disturbance - model.damping * v)) / model.inertia;
+  if (!finite(response.acceleration)) {
+    return InputError{
+        "the selected model's acceleration is beyond the largest number this lab "
+        "can hold (about 1.8e308)",
+        {"j", "b", "d"}};
   }
-  if (command.a_des) response.error = response.acceleration - *command.a_des;
+  if (command.a_des) {
+    const double a_des = *command.a_des;
+    // a - a_des in the error form, ((Jhat - J) a_des + (Bhat - B) v + d) / J.
+    const double error = ((family.j_hat - model.inertia) * a_des +
+                          ((family.b_hat - model.damping) * v + model.disturbance)) /
+                         model.inertia;
+    response.error = finite(error) ? error : response.acceleration - a_des;
+  }
   response.inside_box = {contains(family.inertia, model.inertia),
                          contains(family.damping, model.damping),
                          contains(family.disturbance, model.disturbance)};
@@ -237,14 +498,11 @@ Result<ModelResponse> model_response(const ModelFamily& family, const Command& c
 }
 
 Result<JointModel> model_at(const ModelFamily& family, const BoxPosition& position) {
-  const auto in_unit_range = [](std::string_view name, double s) {
-    return unless(
-        s >= -1 && s <= 1, [&] { return std::string(name).append(" must be in [-1, 1]"); }, s);
-  };
-  const auto broken = first_broken([&] { return in_unit_range("sJ", position.inertia); },
-                                   [&] { return in_unit_range("sB", position.damping); },
-                                   [&] { return in_unit_range("sD", position.disturbance); });
-  if (broken) return *broken;
+  for (const auto& [symbol, s] : {std::pair{"sJ", position.inertia},
+                                  {"sB", position.damping},
+                                  {"sD", position.disturbance}}) {
+    if (!(s >= -1 && s <= 1)) return must(messages::value(symbol, symbol, s), "in [-1, 1]");
+  }
   return JointModel{at_position(family.inertia, position.inertia),
                     at_position(family.damping, position.damping),
                     at_position(family.disturbance, position.disturbance)};
@@ -253,35 +511,36 @@ Result<JointModel> model_at(const ModelFamily& family, const BoxPosition& positi
 std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
                                      const SweepRange& range,
                                      const std::optional<JointModel>& selected, Band& band) {
-  const auto broken = first_broken(
-      [&] { return unless_finite("v", velocity); },
-      [&] { return unless_finite("sweep from", range.from); },
-      [&] { return unless_finite("sweep to", range.to); },
-      [&] {
-        return unless(
-            range.from < range.to,
-            [&] {
-              return std::string("sweep to must be > sweep from = ") + shortest_text(range.from);
-            },
-            range.to);
-      },
-      [&] { return unless_finite("sweep to - from", range.to - range.from); },
-      [&] { return check_points(range.points); },
-      [&] { return selected ? check_model(*selected) : std::nullopt; });
-  if (broken) return broken;
+  const auto from = [&] { return messages::value("sweep from", "from", range.from); };
+  const auto to = [&] { return messages::value("sweep to", "to", range.to); };
+  if (!finite(velocity)) return not_finite(messages::value("v", "v", velocity), velocity);
+  if (!finite(range.from)) return not_finite(from(), range.from);
+  if (!finite(range.to)) return not_finite(to(), range.to);
+  if (!(range.from < range.to)) return must(to(), "> sweep from = " + from().value, {"from"});
+  if (!finite(range.to - range.from)) {
+    return beyond(combined("", {{Join::first, to()}, {Join::minus, from()}}));
+  }
+  if (auto broken = check_points(range.points)) return broken;
+  if (selected) {
+    if (auto broken_model = check_model(*selected)) return broken_model;
+  }
 
   band.a_des = band_requests(family, velocity, range);
   band.nominal = band.a_des;
   if (!selected) return std::nullopt;
   const std::vector<double>& a_des = band.a_des;
+  const ModelFamily f = family;
   const JointModel model = *selected;
   band.selected.resize(a_des.size());
   for (std::size_t i = 0; i < a_des.size(); ++i) {
-    band.selected[i] = acceleration_of(model, nominal_torque(family, velocity, a_des[i]), velocity);
+    band.selected[i] = model_acceleration(f, model, velocity, a_des[i]);
   }
   // Checked after the loop, which keeps it free of branches.
   for (std::size_t i = 0; i < a_des.size(); ++i) {
-    if (!std::isfinite(band.selected[i])) return out_of_range_at(a_des[i]);
+    if (finite(band.selected[i])) continue;
+    return at_band_request(a_des[i], {"the selected model's acceleration is beyond the largest "
+                                      "number this lab can hold (about 1.8e308)",
+                                      {"j", "b", "d"}});
   }
   return std::nullopt;
 }
@@ -296,16 +555,16 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
   band.a_max.resize(n);
   // A copy the output stores cannot alias, so the loop need not reload it.
   const ModelFamily f = family;
+  const Interval terms = nominal_error_terms(f, velocity);
   for (std::size_t i = 0; i < n; ++i) {
-    const double torque = nominal_torque(f, velocity, a_des[i]);
-    const Interval a = acceleration_range(f, numerator_range(f, torque, velocity));
+    const Interval a = acceleration_range(f, numerator_range(f.j_hat * a_des[i], terms));
     band.a_min[i] = a.lo;
     band.a_max[i] = a.hi;
   }
   // Checked after the loop, which keeps it free of branches.
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(band.a_min[i]) || !std::isfinite(band.a_max[i])) {
-      return out_of_range_at(a_des[i]);
+    if (!finite(band.a_min[i]) || !finite(band.a_max[i])) {
+      return band_error(family, velocity, a_des[i]);
     }
   }
   return band;
@@ -313,7 +572,7 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
 
 Result<int> sweep_points(double points) {
   if (!(std::isfinite(points) && std::trunc(points) == points)) {
-    return *unless(false, "sweep points must be an integer", points);
+    return must(messages::value("sweep points", "points", points), "an integer");
   }
   if (auto broken = check_points(points)) return *broken;
   return static_cast<int>(points);

@@ -10,6 +10,8 @@
 #include "accel/number_text.hpp"
 #include "expansion.hpp"
 #include "filter.hpp"
+#include "messages.hpp"
+#include "validation.hpp"
 
 namespace accel {
 namespace {
@@ -138,7 +140,8 @@ Result<Hull> certified_hull(const IntervalParameterSet& p) {
     const auto& hi = p.upper().*name.field;
     if (lo && *lo > *hi) {
       return InputError{std::string(name.key) + " must be an interval with lo <= hi, got [" +
-                        shortest_text(*lo) + ", " + shortest_text(*hi) + "]"};
+                            shortest_text(*lo) + ", " + shortest_text(*hi) + "]",
+                        {std::string(name.key)}};
     }
   }
   // Each rule is monotone in each input, so it holds for every value in the
@@ -155,8 +158,8 @@ Result<Hull> certified_hull(const IntervalParameterSet& p) {
   for (auto corner = corners.begin(); corner != corners.end(); ++corner) {
     const auto same = [&](const ParameterSet* earlier) { return same_bits(*earlier, **corner); };
     if (std::any_of(corners.begin(), corner, same)) continue;
-    const auto checked = resolve_case(**corner);
-    if (!checked.ok()) return InputError{checked.error()};
+    const auto checked = validation::resolve_case(messages::Inputs(**corner, &p.typed_texts()));
+    if (!checked.ok()) return checked.input_error();
   }
   return hull_of(p.lower(), p.upper());
 }
@@ -577,30 +580,39 @@ IntervalParameterSet IntervalParameterSet::points(const ParameterSet& parameters
 }
 
 bool IntervalParameterSet::set(std::string_view key, Interval value) {
-  const auto field = parameter_field(key);
-  if (!field) return false;
-  lower_.*field = value.lo;
-  upper_.*field = value.hi;
-  return true;
+  const auto& names = parameter_names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].key != key) continue;
+    lower_.*names[i].field = value.lo;
+    upper_.*names[i].field = value.hi;
+    texts_[i].clear();
+    return true;
+  }
+  return false;
 }
 
 std::optional<InputError> IntervalParameterSet::set_decimal(std::string_view key,
                                                             std::string_view text) {
+  const std::vector<std::string> keys{std::string(key)};
   const auto value = decimal_interval(text);
-  std::string message(key);
-  if (!value.ok()) return InputError{message.append(": ").append(value.error())};
+  if (!value.ok()) return InputError{std::string(key) + ": " + value.error(), keys};
   // Every parameter must be finite; this says why a finite text is not.
   if (std::isinf(value.value().lo) || std::isinf(value.value().hi)) {
-    return InputError{message.append(" = ").append(text).append(
-        " is beyond the doubles (their largest is about 1.8e308)")};
+    // Named by its key, as the reading error above: which box form a dMax
+    // belongs to is not known yet.
+    return messages::beyond({keys[0], keys[0], std::string(text), std::nullopt, "", keys, true});
   }
-  if (!set(key, value.value())) return InputError{"unknown parameter " + std::string(key)};
+  if (!set(key, value.value())) return InputError{"unknown parameter " + std::string(key), {}};
+  const auto& names = parameter_names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].key == key) texts_[i] = text;
+  }
   return std::nullopt;
 }
 
 Result<CertifiedBounds> certified_bounds(const IntervalParameterSet& parameters) {
   const auto hull = certified_hull(parameters);
-  if (!hull.ok()) return InputError{hull.error()};
+  if (!hull.ok()) return hull.input_error();
   const Hull& h = hull.value();
   CertifiedBounds b = Bounder(h).at(h, Scope::everything);
   // Each end is a sum of at most two doubles, so one outward rounding is the tightest.
@@ -622,7 +634,7 @@ Result<Band> certified_sweep_band(const IntervalParameterSet& parameters, const 
   IntervalParameterSet at_zero = parameters;
   at_zero.set("aDes", 0.0);
   const auto hull = certified_hull(at_zero);
-  if (!hull.ok()) return InputError{hull.error()};
+  if (!hull.ok()) return hull.input_error();
   // The plain band's requests and lines, but not its ends: where those
   // overflow, the certified ends are still an enclosure (an infinity on the
   // outer side), as certified_bounds gives them.

@@ -2,6 +2,9 @@
 
 #include <string>
 
+#include "messages.hpp"
+#include "validation.hpp"
+
 namespace accel {
 namespace {
 
@@ -9,7 +12,7 @@ using Field = std::optional<double> ParameterSet::*;
 
 std::optional<InputError> require(const ParameterSet& p, Field field, std::string_view key) {
   if (p.*field) return std::nullopt;
-  return InputError{"missing parameter " + std::string(key)};
+  return InputError{"missing parameter " + std::string(key), {std::string(key)}};
 }
 
 template <typename... Keys>
@@ -21,6 +24,32 @@ std::optional<InputError> require_all(const ParameterSet& p, Keys... keys) {
 
 bool has_explicit_ranges(const ParameterSet& p) {
   return p.j_min || p.j_max || p.b_min || p.b_max || p.d_min;
+}
+
+// Stage 1 for the box (validation.hpp).
+std::optional<InputError> box_given(const ParameterSet& p) {
+  if (auto missing = require_all(p, "jHat", "bHat")) return missing;
+  if (!has_explicit_ranges(p)) return require_all(p, "rJ", "rB", "dMax");
+  if (p.r_j || p.r_b) {
+    InputError mixed{
+        "give the box either as half-widths (rJ, rB, dMax) or as ranges "
+        "(jMin, jMax, bMin, bMax, dMin, dMax), not both",
+        {}};
+    for (const char* key : {"rJ", "rB", "jMin", "jMax", "bMin", "bMax", "dMin"}) {
+      if (p.*parameter_field(key)) mixed.keys.emplace_back(key);
+    }
+    return mixed;
+  }
+  return require_all(p, "jMin", "jMax", "bMin", "bMax", "dMin", "dMax");
+}
+
+// The box's parameters alone, for validation::family.
+ParameterSet box_of(const ParameterSet& p) {
+  ParameterSet box = p;
+  box.velocity.reset();
+  box.a_des.reset();
+  box.torque.reset();
+  return box;
 }
 
 }  // namespace
@@ -51,34 +80,38 @@ std::optional<double> ParameterSet::*parameter_field(std::string_view key) {
   return nullptr;
 }
 
-Result<ModelFamily> resolve_family(const ParameterSet& p) {
-  if (auto missing = require_all(p, "jHat", "bHat")) return *missing;
-  if (!has_explicit_ranges(p)) {
-    if (auto missing = require_all(p, "rJ", "rB", "dMax")) return *missing;
-    return family_from_half_widths({*p.j_hat, *p.b_hat, *p.r_j, *p.r_b, *p.d_max});
-  }
-  if (p.r_j || p.r_b) {
-    return InputError{
-        "give the box either as half-widths (rJ, rB, dMax) or as ranges "
-        "(jMin, jMax, bMin, bMax, dMin, dMax), not both"};
-  }
-  if (auto missing = require_all(p, "jMin", "jMax", "bMin", "bMax", "dMin", "dMax")) {
-    return *missing;
-  }
-  return family_from_ranges(
-      {*p.j_hat, *p.b_hat, {*p.j_min, *p.j_max}, {*p.b_min, *p.b_max}, {*p.d_min, *p.d_max}});
+namespace validation {
+
+Result<ModelFamily> resolve_family(const messages::Inputs& in) {
+  if (auto missing = box_given(in.values())) return *missing;
+  return family(messages::Inputs(box_of(in.values()), in.typed()));
 }
 
-Result<Case> resolve_case(const ParameterSet& p) {
-  const auto family = resolve_family(p);
-  if (!family.ok()) return InputError{family.error()};
+Result<Case> resolve_case(const messages::Inputs& in) {
+  const ParameterSet& p = in.values();
+  if (auto missing = box_given(p)) return *missing;
   if (auto missing = require_all(p, "v")) return *missing;
-  if (p.a_des && p.torque) return InputError{"give either aDes or torque, not both"};
-  if (!p.a_des && !p.torque) return InputError{"missing parameter aDes (or torque)"};
-  const auto command = p.a_des ? nominal_command(family.value(), *p.velocity, *p.a_des)
-                               : applied_torque(*p.velocity, *p.torque);
-  if (!command.ok()) return InputError{command.error()};
-  return Case{family.value(), command.value()};
+  if (p.a_des && p.torque)
+    return InputError{"give either aDes or torque, not both", {"aDes", "torque"}};
+  if (!p.a_des && !p.torque) {
+    return InputError{"missing parameter aDes (or torque)", {"aDes", "torque"}};
+  }
+  if (auto broken = finite_inputs(in)) return *broken;
+  const auto f = family(messages::Inputs(box_of(p), in.typed()));
+  if (!f.ok()) return f.input_error();
+  const auto c = command(in, f.value());
+  if (!c.ok()) return c.input_error();
+  return Case{f.value(), c.value()};
+}
+
+}  // namespace validation
+
+Result<ModelFamily> resolve_family(const ParameterSet& parameters) {
+  return validation::resolve_family(messages::Inputs(parameters));
+}
+
+Result<Case> resolve_case(const ParameterSet& parameters) {
+  return validation::resolve_case(messages::Inputs(parameters));
 }
 
 }  // namespace accel

@@ -14,24 +14,21 @@ void bound_samples(const ModelFamily& family, std::size_t n, const double* __res
                    double* __restrict a_min, double* __restrict a_max, double* __restrict worst) {
   for (std::size_t i = 0; i < n; ++i) {
     torque[i] = nominal_torque(family, velocity[i], a_des[i]);
-    const Interval a = acceleration_range(family, numerator_range(family, torque[i], velocity[i]));
-    a_min[i] = a.lo;
-    a_max[i] = a.hi;
-    worst[i] = worst_error(a, a_des[i]);
+    const NominalBound b = nominal_bound(family, velocity[i], a_des[i]);
+    a_min[i] = b.acceleration.lo;
+    a_max[i] = b.acceleration.hi;
+    worst[i] = b.worst_error;
   }
 }
 
 // The rules and messages are those of one sample through nominal_command and
-// acceleration_bounds; only the sample's index is added to the leading symbol.
+// acceleration_bounds, said of that sample.
 InputError sample_error(const ModelFamily& family, double velocity, double a_des,
                         std::size_t index) {
   const auto command = nominal_command(family, velocity, a_des);
-  std::string message =
-      command.ok() ? acceleration_bounds(family, command.value()).error() : command.error();
-  std::string symbol_index = "[";
-  symbol_index.append(std::to_string(index)).append("]");
-  message.insert(message.find(' '), symbol_index);
-  return InputError{message};
+  const InputError error = command.ok() ? acceleration_bounds(family, command.value()).input_error()
+                                        : command.input_error();
+  return {"sample " + std::to_string(index) + ": " + error.message, error.keys};
 }
 
 }  // namespace
@@ -44,7 +41,7 @@ Result<TrajectoryBounds> trajectory_bounds(const ModelFamily& family,
     message.append(std::to_string(velocity.size()))
         .append(" and ")
         .append(std::to_string(a_des.size()));
-    return InputError{message};
+    return InputError{message, {"v", "aDes"}};
   }
   const std::size_t n = velocity.size();
   TrajectoryBounds out;
@@ -54,11 +51,16 @@ Result<TrajectoryBounds> trajectory_bounds(const ModelFamily& family,
   out.worst_error.resize(n);
   bound_samples(family, n, velocity.data(), a_des.data(), out.torque.data(), out.a_min.data(),
                 out.a_max.data(), out.worst_error.data());
-  // A sample fails the single-sample checks exactly when its a_min or a_max
-  // is not finite: a non-finite v, a_des, tau or N carries through to them
-  // (J is finite and > 0). Checking afterwards keeps the loop branch-free.
+  // A sample fails the single-sample checks exactly when one of its results
+  // is not finite: a non-finite v or a_des, or a step beyond the doubles,
+  // carries through to them (J is finite and > 0). Checking afterwards keeps
+  // the loop branch-free.
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(out.a_min[i]) || !std::isfinite(out.a_max[i])) {
+    if (!std::isfinite(out.worst_error[i])) {  // as acceleration_bounds does
+      out.worst_error[i] = direct_worst_error({out.a_min[i], out.a_max[i]}, a_des[i]);
+    }
+    if (!std::isfinite(out.torque[i]) || !std::isfinite(out.a_min[i]) ||
+        !std::isfinite(out.a_max[i]) || !std::isfinite(out.worst_error[i])) {
       return sample_error(family, velocity[i], a_des[i], i);
     }
   }

@@ -524,12 +524,35 @@ TEST(CertifiedIntervals, RulesHoldForEveryValueInTheIntervals) {
   IntervalParameterSet p = IntervalParameterSet::points(lesson(1));
   p.set("jHat", decimal_interval("0.3").value());
   p.set("rJ", decimal_interval("0.3").value());
-  EXPECT_EQ(certified_bounds(p).error(), "J_min = Jhat - rJ must be > 0, got 0");
+  // Set as intervals of doubles, a corner shows its doubles: here the lower one.
+  EXPECT_EQ(certified_bounds(p).error(), "J_min = Jhat - rJ = 0.3 - 0.3 = 0 must be > 0");
   p.set("rJ", decimal_interval("0.29999999999999999999").value());  // shares 0.3's interval
   EXPECT_FALSE(certified_bounds(p).ok());
   p.set("rJ", Interval{0.2, 0.1});
   EXPECT_EQ(certified_bounds(p).error(), "rJ must be an interval with lo <= hi, got [0.2, 0.1]");
+  EXPECT_EQ(certified_bounds(p).input_error().keys, std::vector<std::string>{"rJ"});
   EXPECT_FALSE(p.set("nonsense", 1.0));
+}
+
+TEST(CertifiedIntervals, MessagesShowTheTypedDecimalsAndTheExactValueTheyGive) {
+  IntervalParameterSet p = IntervalParameterSet::points(lesson(1));
+  ASSERT_FALSE(p.set_decimal("rJ", "1.2").has_value());
+  EXPECT_EQ(certified_bounds(p).error(), "J_min = Jhat - rJ = 1 - 1.2 = -0.2 must be > 0");
+  // The typed numbers give J_min = 1e-16 > 0, but 0.9999999999999999 is no
+  // double, and the one above it, 1, gives J_min = 0.
+  ASSERT_FALSE(p.set_decimal("rJ", "0.9999999999999999").has_value());
+  const auto near_zero = certified_bounds(p);
+  EXPECT_EQ(near_zero.error(),
+            "J_min = Jhat - rJ = 1 - 0.9999999999999999 = 1e-16, but certified bounds must hold "
+            "for the doubles next to the typed numbers too, which give J_min = Jhat - rJ = 1 - 1 "
+            "= 0; J_min must be > 0");
+  EXPECT_EQ(near_zero.input_error().keys, (std::vector<std::string>{"jHat", "rJ"}));
+  ASSERT_FALSE(p.set_decimal("rJ", "0.2").has_value());
+  const auto beyond = p.set_decimal("aDes", "-1e400");
+  ASSERT_TRUE(beyond.has_value());
+  EXPECT_EQ(beyond->message,
+            "aDes = -1e400 is beyond the largest number this lab can hold (about 1.8e308)");
+  EXPECT_EQ(beyond->keys, std::vector<std::string>{"aDes"});
 }
 
 TEST(CertifiedIntervals, PointIntervalsAgreeWithThePlainRules) {
@@ -611,7 +634,8 @@ TEST(CertifiedSweep, ABandBeyondTheDoublesIsStillEnclosed) {
   p.r_j = 0.9999999999999998;
   const SweepRange range{-1e300, 1e300, 5};
   EXPECT_EQ(sweep_band(resolve_family(p).value(), 1, range).error(),
-            "the band is out of double range at a_des = -1e+300");
+            "the band at a_des = -1e+300: a_min = N_min/J_min = -1e+300/2e-16 is beyond the "
+            "largest number this lab can hold (about 1.8e308)");
   const JointModel selected{1.5, 0.2, 0};
   const auto band = certified_sweep_band(IntervalParameterSet::points(p), range, selected);
   ASSERT_TRUE(band.ok()) << band.error();
@@ -628,7 +652,8 @@ TEST(CertifiedSweep, ABandBeyondTheDoublesIsStillEnclosed) {
   // A selected model's line is a value: beyond the doubles it cannot be drawn.
   EXPECT_EQ(certified_sweep_band(IntervalParameterSet::points(p), range, JointModel{1e-300, 0, 0})
                 .error(),
-            "the band is out of double range at a_des = -1e+300");
+            "the band at a_des = -1e+300: the selected model's acceleration is beyond the largest "
+            "number this lab can hold (about 1.8e308)");
 }
 
 }  // namespace

@@ -126,8 +126,14 @@ TEST(Properties, TheIntervalIsTheExtremeOfTheFourCandidates) {
     ASSERT_EQ(bounds.acceleration.hi, hi);
     ASSERT_TRUE(min_marked && max_marked);
     ASSERT_LE(bounds.numerator.lo, bounds.numerator.hi);
+    // The worst error comes from the error form, a_min - a_des from the
+    // rounded a_min: both within their error bounds of the same exact value.
     const double a_des = *rc.command.a_des;
-    ASSERT_EQ(*bounds.worst_error, std::max(std::abs(lo - a_des), std::abs(hi - a_des)));
+    const double direct = std::max(std::abs(lo - a_des), std::abs(hi - a_des));
+    const Accuracy& e = bounds.accuracy;
+    ASSERT_LE(
+        std::abs(*bounds.worst_error - direct),
+        *e.worst_error + std::max(e.acceleration.at_min, e.acceleration.at_max) + 0x1p-52 * direct);
   });
 }
 

@@ -107,11 +107,18 @@ TEST(SeedCases, ThePresetsGiveTheLessonsRanges) {
   }
 }
 
+// The message and the keys of the parameters it concerns, as the fixture has them.
+template <class T>
+void expect_error(const Result<T>& result, const nlohmann::json& entry) {
+  ASSERT_FALSE(result.ok()) << entry["message"];
+  EXPECT_EQ(result.error(), entry["message"].get<std::string>());
+  EXPECT_EQ(result.input_error().keys, entry["keys"].get<std::vector<std::string>>())
+      << entry["message"];
+}
+
 TEST(SeedCases, InvalidParametersNameTheRuleTheyBreak) {
   for (const auto& entry : seed_fixture()["errors"]) {
-    const auto c = resolve_case(parameters_from(entry["params"]));
-    ASSERT_FALSE(c.ok()) << entry["message"];
-    EXPECT_EQ(c.error(), entry["message"].get<std::string>());
+    expect_error(resolve_case(parameters_from(entry["params"])), entry);
   }
 }
 
@@ -119,52 +126,119 @@ TEST(SeedCases, InvalidSweepsPositionsAndModelsAreRejected) {
   const Case c = resolved(seed_fixture()["defaults"]);
   for (const auto& entry : seed_fixture()["sweepErrors"]) {
     const auto& s = entry["sweep"];
-    const auto band =
+    expect_error(
         sweep_band(c.family, c.command.velocity,
-                   {s["from"].get<double>(), s["to"].get<double>(), s["points"].get<int>()});
-    ASSERT_FALSE(band.ok());
-    EXPECT_EQ(band.error(), entry["message"].get<std::string>());
+                   {s["from"].get<double>(), s["to"].get<double>(), s["points"].get<int>()}),
+        entry);
   }
   for (const auto& entry : seed_fixture()["positionErrors"]) {
-    const auto model = model_at(c.family, testing::position_from(entry["position"]));
-    ASSERT_FALSE(model.ok());
-    EXPECT_EQ(model.error(), entry["message"].get<std::string>());
+    expect_error(model_at(c.family, testing::position_from(entry["position"])), entry);
   }
   for (const auto& entry : seed_fixture()["modelErrors"]) {
-    const auto response = model_response(c.family, c.command, testing::model_from(entry["model"]));
-    ASSERT_FALSE(response.ok());
-    EXPECT_EQ(response.error(), entry["message"].get<std::string>());
+    expect_error(model_response(c.family, c.command, testing::model_from(entry["model"])), entry);
   }
+}
+
+using Keys = std::vector<std::string>;
+
+template <class T>
+void expect_error(const Result<T>& result, const std::string& message, const Keys& keys) {
+  ASSERT_FALSE(result.ok()) << message;
+  EXPECT_EQ(result.error(), message);
+  EXPECT_EQ(result.input_error().keys, keys) << message;
 }
 
 TEST(Validation, NonFiniteInputsAreNamed) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(family_from_half_widths({nan, 0.2, 0.2, 0.1, 0.2}).error(),
-            "Jhat must be finite, got nan");
-  EXPECT_EQ(family_from_half_widths({1, 0.2, 0.2, 0.1, inf}).error(), "D must be finite, got inf");
-  EXPECT_EQ(family_from_half_widths({1.5e308, 0.2, 0.9e308, 0.1, 0.2}).error(),
-            "J_max = Jhat + rJ must be finite, got inf");
+  const std::string beyond = " is beyond the largest number this lab can hold (about 1.8e308)";
+  expect_error(family_from_half_widths({nan, 0.2, 0.2, 0.1, 0.2}), "Jhat must be a number, got nan",
+               {"jHat"});
+  expect_error(family_from_half_widths({1, 0.2, 0.2, 0.1, inf}), "D" + beyond, {"dMax"});
+  expect_error(family_from_half_widths({1.5e308, 0.2, 0.9e308, 0.1, 0.2}),
+               "J_max = Jhat + rJ = 1.5e+308 + 9e+307" + beyond, {"jHat", "rJ"});
   const ModelFamily family = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
-  EXPECT_EQ(nominal_command(family, -inf, 1).error(), "v must be finite, got -inf");
-  EXPECT_EQ(applied_torque(1, nan).error(), "tau must be finite, got nan");
-  EXPECT_EQ(model_response(family, nominal_command(family, 1, 1).value(), {1, -0.5, 0}).error(),
-            "actual B must be >= 0, got -0.5");
-  EXPECT_EQ(model_at(family, {0, nan, 0}).error(), "sB must be in [-1, 1], got nan");
+  expect_error(nominal_command(family, -inf, 1), "v" + beyond, {"v"});
+  expect_error(applied_torque(1, nan), "tau must be a number, got nan", {"torque"});
+  expect_error(model_response(family, nominal_command(family, 1, 1).value(), {1, -0.5, 0}),
+               "actual B = -0.5 must be >= 0", {"b"});
+  expect_error(model_at(family, {0, nan, 0}), "sB = nan must be in [-1, 1]", {"sB"});
 }
 
 TEST(Validation, ExplicitRangesFollowTheSameRules) {
-  EXPECT_EQ(family_from_ranges({1, 0.2, {0, 1}, {0.1, 0.3}, {-0.2, 0.2}}).error(),
-            "J_min must be > 0, got 0");
-  EXPECT_EQ(family_from_ranges({1, 0.2, {0.8, 1.2}, {-0.1, 0.3}, {-0.2, 0.2}}).error(),
-            "B_min must be >= 0, got -0.1");
-  EXPECT_EQ(family_from_ranges({1, 0.2, {0.8, 1.2}, {0.1, 0.3}, {0.2, -0.2}}).error(),
-            "d_max must be >= d_min = 0.2, got -0.2");
+  expect_error(family_from_ranges({1, 0.2, {0, 1}, {0.1, 0.3}, {-0.2, 0.2}}),
+               "J_min = 0 must be > 0", {"jMin"});
+  expect_error(family_from_ranges({1, 0.2, {0.8, 1.2}, {-0.1, 0.3}, {-0.2, 0.2}}),
+               "B_min = -0.1 must be >= 0", {"bMin"});
+  expect_error(family_from_ranges({1, 0.2, {0.8, 1.2}, {0.1, 0.3}, {0.2, -0.2}}),
+               "d_max = -0.2 must be >= d_min = 0.2", {"dMax", "dMin"});
   ParameterSet mixed = parameters_from(seed_fixture()["defaults"]);
   mixed.j_min = 0.8;
-  EXPECT_EQ(resolve_case(mixed).error(),
-            "give the box either as half-widths (rJ, rB, dMax) or as ranges "
-            "(jMin, jMax, bMin, bMax, dMin, dMax), not both");
+  expect_error(resolve_case(mixed),
+               "give the box either as half-widths (rJ, rB, dMax) or as ranges "
+               "(jMin, jMax, bMin, bMax, dMin, dMax), not both",
+               {"rJ", "rB", "jMin"});
+}
+
+TEST(Validation, MessagesShowTheTypedNumbersAndTheValueTheyGive) {
+  // The doubles' own difference would print as -0.19999999999999996.
+  ParameterSet p = parameters_from(seed_fixture()["defaults"]);
+  p.r_j = 1.2;
+  expect_error(resolve_case(p), "J_min = Jhat - rJ = 1 - 1.2 = -0.2 must be > 0", {"jHat", "rJ"});
+  p.r_j = 0.2;
+  p.b_hat = 0.1;
+  p.r_b = 0.30000000000000004;
+  expect_error(resolve_case(p),
+               "B_min = Bhat - rB = 0.1 - 0.30000000000000004 = -0.20000000000000004 must be >= 0",
+               {"bHat", "rB"});
+}
+
+TEST(Validation, BrokenRulesAreNamedInOneOrder) {
+  // Presence, then each parameter finite in key order, then the box, then the command.
+  ParameterSet p = parameters_from(seed_fixture()["defaults"]);
+  p.r_j = -1;
+  p.d_max = -1;
+  p.velocity = std::numeric_limits<double>::infinity();
+  expect_error(resolve_case(p), "v is beyond the largest number this lab can hold (about 1.8e308)",
+               {"v"});
+  p.velocity = 1;
+  expect_error(resolve_case(p), "rJ = -1 must be >= 0", {"rJ"});
+  p.r_j = 0.2;
+  expect_error(resolve_case(p), "D = -1 must be >= 0", {"dMax"});
+  p.a_des.reset();
+  expect_error(resolve_case(p), "missing parameter aDes (or torque)", {"aDes", "torque"});
+}
+
+TEST(Validation, EveryQuantityBeyondTheDoublesIsRefusedByItsFirstStep) {
+  const std::string beyond = " is beyond the largest number this lab can hold (about 1.8e308)";
+  const auto bounds_of = [](const nlohmann::json& params) {
+    const auto c = resolve_case(parameters_from(params));
+    return c.ok() ? acceleration_bounds(c.value().family, c.value().command)
+                  : Result<AccelerationBounds>(c.input_error());
+  };
+  // With half-widths rB |v| <= Bhat |v|, which the command has checked already.
+  const nlohmann::json half_widths = {{"jHat", 1},     {"bHat", 1},     {"rJ", 0.5}, {"rB", 1},
+                                      {"dMax", 1e308}, {"v", -1.5e308}, {"aDes", 1}};
+  expect_error(bounds_of(half_widths),
+               "N_min = Jhat*a_des - rB*|v| - D = 1 - 1.5e+308 - 1e+308" + beyond,
+               {"jHat", "aDes", "rB", "v", "dMax"});
+  const nlohmann::json damping = {{"jHat", 1}, {"bHat", 0},     {"jMin", 0.5}, {"jMax", 1},
+                                  {"bMin", 0}, {"bMax", 1e300}, {"dMin", 0},   {"dMax", 0},
+                                  {"v", 1e10}, {"aDes", 1}};
+  expect_error(bounds_of(damping), "(Bhat - B_max)*v = -1e+300*1e+10" + beyond,
+               {"bHat", "bMax", "v"});
+  const nlohmann::json ranges = {{"jHat", 1}, {"bHat", 0},    {"jMin", 1e-300}, {"jMax", 1},
+                                 {"bMin", 0}, {"bMax", 0},    {"dMin", 0},      {"dMax", 0},
+                                 {"v", 1},    {"aDes", 1e300}};
+  expect_error(bounds_of(ranges), "a_max = N_max/J_min = 1e+300/1e-300" + beyond,
+               {"jHat", "aDes", "bHat", "bMin", "v", "dMax", "jMin"});
+  // Issue 18's case: every end is finite but the worst error was 1e999.
+  const nlohmann::json worst = {{"jHat", 1e-10}, {"bHat", 0},    {"jMin", 1},        {"jMax", 1},
+                                {"bMin", 0},     {"bMax", 0},    {"dMin", -1.5e308}, {"dMax", 0},
+                                {"v", 0},        {"aDes", 1e308}};
+  expect_error(bounds_of(worst),
+               "worst error = |a_min - a_des| = |-1.4999999999e+308 - 1e+308|" + beyond,
+               {"jHat", "aDes", "bHat", "bMax", "v", "dMin", "jMin"});
 }
 
 TEST(Sweep, HoldsTheKinksAndAgreesWithThePointBounds) {
@@ -219,12 +293,14 @@ TEST(Sweep, EachRequestIsTheDoubleNearestToItsDecimal) {
 }
 
 TEST(Sweep, AKinkOffTheGridIsAddedAtItsPlace) {
-  // Steps of 0.5 from -1.3: -0.3 is a grid point, the kink at 0.3 is not.
+  // Steps of 0.5 from -1.3: -0.3 is a grid point, the kink near 0.3 is not.
+  // N_min = a - 0.1 - 0.2 is zero at the exact 0.1 + 0.2 of the doubles, which
+  // lies halfway between 0.3 and 0.30000000000000004 and rounds to the even one.
   const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
   const auto band = sweep_band(f, 1.0, {-1.3, 2.7, 9});
   ASSERT_TRUE(band.ok()) << band.error();
   EXPECT_EQ(band.value().a_des,
-            (std::vector<double>{-1.3, -0.8, -0.3, 0.2, 0.3, 0.7, 1.2, 1.7, 2.2, 2.7}));
+            (std::vector<double>{-1.3, -0.8, -0.3, 0.2, 0.1 + 0.2, 0.7, 1.2, 1.7, 2.2, 2.7}));
 }
 
 TEST(Sweep, StaysOrderedWhenTheStepRoundsUp) {

@@ -96,22 +96,33 @@ TEST(Trajectory, AnEmptyTrajectoryHasNoSamples) {
   EXPECT_TRUE(bounds.value().worst_error.empty());
 }
 
-std::string error_of(const std::vector<double>& v, const std::vector<double>& a_des) {
+InputError error_of(const std::vector<double>& v, const std::vector<double>& a_des) {
   const auto bounds = trajectory_bounds(kLesson, v, a_des);
-  return bounds.ok() ? "no error" : bounds.error();
+  return bounds.ok() ? InputError{"no error"} : bounds.input_error();
+}
+
+void expect_error(const InputError& error, const std::string& message,
+                  const std::vector<std::string>& keys) {
+  EXPECT_EQ(error.message, message);
+  EXPECT_EQ(error.keys, keys) << message;
 }
 
 TEST(Trajectory, ErrorsNameTheFirstSampleWithoutABound) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(error_of({1, 2, 3}, {1, 2}), "v and a_des must have the same length, got 3 and 2");
-  EXPECT_EQ(error_of({1, 1, nan, inf}, {1, 1, 1, 1}), "v[2] must be finite, got nan");
-  EXPECT_EQ(error_of({1, 1}, {0, -inf}), "a_des[1] must be finite, got -inf");
-  EXPECT_EQ(error_of({1, 1e308}, {1, std::numeric_limits<double>::max()}),
-            "tau[1] = Jhat a_des + Bhat v must be finite, got inf");
+  const std::string beyond = " is beyond the largest number this lab can hold (about 1.8e308)";
+  expect_error(error_of({1, 2, 3}, {1, 2}), "v and a_des must have the same length, got 3 and 2",
+               {"v", "aDes"});
+  expect_error(error_of({1, 1, nan, inf}, {1, 1, 1, 1}), "sample 2: v must be a number, got nan",
+               {"v"});
+  expect_error(error_of({1, 1}, {0, -inf}), "sample 1: a_des" + beyond, {"aDes"});
+  expect_error(error_of({1, 1e308}, {1, std::numeric_limits<double>::max()}),
+               "sample 1: tau = Jhat*a_des + Bhat*v = 1.7976931348623157e+308 + 2e+307" + beyond,
+               {"jHat", "aDes", "bHat", "v"});
   // tau and N are finite, N_max / J_min = 1.5e308 / 0.8 is not.
-  EXPECT_EQ(error_of({1, 1, 1}, {1, 1, 1.5e308}),
-            "a_max[2] must be finite, got inf (out of double range)");
+  expect_error(error_of({1, 1, 1}, {1, 1, 1.5e308}),
+               "sample 2: a_max = N_max/J_min = 1.5e+308/0.8" + beyond,
+               {"jHat", "aDes", "rB", "v", "dMax", "rJ"});
 }
 
 }  // namespace

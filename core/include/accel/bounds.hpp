@@ -9,6 +9,47 @@
 // N_min/J_min, N_min/J_max, N_max/J_min, N_max/J_max. Every candidate is
 // attained by a model in the box, so the interval is tight in real arithmetic.
 // Here it is evaluated in round-to-nearest floating point.
+//
+// The numerator in the lesson's error form. Under the nominal command
+// tau = Jhat a_des + Bhat v the numerator is
+//   N = Jhat a_des + (Bhat - B) v + d,
+// evaluated as T0 + (W v + d) with T0 = Jhat a_des and W = Bhat - B at the
+// end that makes W v least (N_min) or greatest (N_max). With half-widths
+// W = -+rB exactly, so Bhat v never enters: a large Bhat v cannot swamp a
+// small request (Jhat 0.5, Bhat 50, v 10, a_des 0.001 gives N = 0.0005, not
+// 500.0005 - 500). With explicit ranges W = Bhat - B_min or Bhat - B_max is
+// rounded once. For a given torque there is no request to separate, and
+// T0 = tau, W = -B. The worst error is read off the same form,
+//   a - a_des = ((Jhat - J) a_des + (Bhat - B) v + d) / J,
+// at the J each end of the range divides by, with Jhat - J = -+rJ exactly for
+// half-widths: its error is relative to its own terms, not to a_des.
+//
+// Accuracy. Let u = 2^-53, eta = 2^-1074 (the smallest subnormal), and for
+// an end of the range (N_min, a_min or N_max, a_max)
+//   S = |T0| + |W v| + |d|
+// with that end's W and d (for half-widths S = |Jhat a_des| + rB |v| + D at
+// both ends). Then, against the exact real values for the doubles given
+// (J_min the real Jhat - rJ, and so on):
+//   |N computed - N| <= 5u S + 2 eta,
+//   |a computed - a| <= (8u S + 3 eta) / J_min + 2 eta       (also each
+//                        candidate with that N),
+//   |worst computed - worst| <= (16u E + 4 eta) / J_min + 2 eta,
+//                        E = max over both ends of |Jhat - J| |a_des| + |W v| + |d|,
+// with |Jhat - J| the larger of |Jhat - J_min|, |Jhat - J_max| (rJ for
+// half-widths). Why: each term of N meets at most four roundings (a product,
+// W itself or B = Bhat +- rB, and two sums), so |N computed - N| <=
+// (4u + O(u^2)) S plus eta/2 for each product that underflows; the quotient
+// adds its own rounding and that of J_min = Jhat - rJ, 2u |N|. An end takes
+// J_min or J_max by the sign of the computed N; where that sign is wrong,
+// |N| is below the error of N, so both quotients are that close to zero, and
+// dividing by J_min covers it. For the worst error the terms are those of
+// its own numerator, (Jhat - J) a_des + W v + d, but a J taken by a wrong sign
+// moves it by up to |N computed - N| / J_min, and where that happens N is so
+// small that S <= 2E + eta: hence the factor 16. The constants cover the
+// O(u^2) terms and the rounding of computing the bounds themselves, which
+// acceleration_bounds does (Accuracy below). Relative to the result itself
+// the bound is large only where the terms cancel: N much smaller than S, or
+// the worst error much smaller than E.
 #pragma once
 
 #include <algorithm>
@@ -26,6 +67,8 @@ struct Interval {
   double hi;
 };
 
+enum class BoxForm { half_widths, ranges };
+
 // The stated family of allowed models plus the nominal estimate the command uses.
 struct ModelFamily {
   double j_hat;  // nominal inertia Jhat, kg m^2
@@ -33,6 +76,12 @@ struct ModelFamily {
   Interval inertia;
   Interval damping;
   Interval disturbance;
+  // Jhat - J and Bhat - B over the box, [Jhat - J_max, Jhat - J_min] and
+  // [Bhat - B_max, Bhat - B_min]: [-rJ, rJ] and [-rB, rB] exactly for
+  // half-widths, each end rounded once for ranges.
+  Interval inertia_mismatch;
+  Interval damping_mismatch;
+  BoxForm form;
 };
 
 // The lesson's form of the box: J in [Jhat - rJ, Jhat + rJ],
@@ -45,9 +94,17 @@ struct HalfWidths {
   double d_max;
 };
 
-Result<ModelFamily> family_from_half_widths(const HalfWidths& widths);
 // The box given as explicit ranges, as in the lesson's Python example.
-Result<ModelFamily> family_from_ranges(const ModelFamily& ranges);
+struct BoxRanges {
+  double j_hat;
+  double b_hat;
+  Interval inertia;
+  Interval damping;
+  Interval disturbance;
+};
+
+Result<ModelFamily> family_from_half_widths(const HalfWidths& widths);
+Result<ModelFamily> family_from_ranges(const BoxRanges& ranges);
 
 // The state and the torque applied at it. a_des is present when the torque is
 // the nominal command tau = Jhat a_des + Bhat v.
@@ -71,12 +128,26 @@ struct Candidate {
   bool attains_max;
 };
 
+// How far a plain result may be from the exact one (see Accuracy above), for
+// the min end (N_min, a_min and the candidates with N_min) and the max end.
+struct EndErrors {
+  double at_min;
+  double at_max;
+};
+
+struct Accuracy {
+  EndErrors numerator;
+  EndErrors acceleration;
+  std::optional<double> worst_error;
+};
+
 struct AccelerationBounds {
   double torque;
   Interval numerator;
   std::array<Candidate, 4> candidates;  // (N_min,J_min) (N_min,J_max) (N_max,J_min) (N_max,J_max)
   Interval acceleration;
   std::optional<double> worst_error;  // max |a - a_des| over the box, when a_des is known
+  Accuracy accuracy;
 };
 
 Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const Command& command);
@@ -84,16 +155,32 @@ Result<AccelerationBounds> acceleration_bounds(const ModelFamily& family, const 
 // The hot path behind acceleration_bounds, the sweep and the trajectory,
 // without validation: the caller guarantees a validated family and finite
 // inputs. Inline, so that a loop over samples in any file compiles to plain
-// arithmetic rather than four calls a sample.
+// arithmetic rather than calls a sample, and without branches, so that it
+// vectorizes.
 inline double nominal_torque(const ModelFamily& family, double velocity, double a_des) {
   return family.j_hat * a_des + family.b_hat * velocity;
 }
 
-inline Interval numerator_range(const ModelFamily& family, double torque, double velocity) {
-  const double with_b_min = -family.damping.lo * velocity;
-  const double with_b_max = -family.damping.hi * velocity;
-  return {torque + std::min(with_b_min, with_b_max) + family.disturbance.lo,
-          torque + std::max(with_b_min, with_b_max) + family.disturbance.hi};
+// W v + d at N_min and at N_max, for W over w and d over the disturbance.
+inline Interval error_terms(Interval w, Interval disturbance, double velocity) {
+  const double with_w_lo = w.lo * velocity;
+  const double with_w_hi = w.hi * velocity;
+  return {std::min(with_w_lo, with_w_hi) + disturbance.lo,
+          std::max(with_w_lo, with_w_hi) + disturbance.hi};
+}
+
+// Those of the nominal command, W = Bhat - B; they do not depend on a_des.
+inline Interval nominal_error_terms(const ModelFamily& family, double velocity) {
+  return error_terms(family.damping_mismatch, family.disturbance, velocity);
+}
+
+// N = T0 + (W v + d) at both ends.
+inline Interval numerator_range(double t0, Interval error_terms) {
+  return {t0 + error_terms.lo, t0 + error_terms.hi};
+}
+
+inline Interval nominal_numerator_range(const ModelFamily& family, double velocity, double a_des) {
+  return numerator_range(family.j_hat * a_des, nominal_error_terms(family, velocity));
 }
 
 inline Interval acceleration_range(const ModelFamily& family, Interval numerator) {
@@ -101,12 +188,46 @@ inline Interval acceleration_range(const ModelFamily& family, Interval numerator
   // quotients is the one the real-arithmetic argument picks by sign. Picking
   // the divisor, not the quotient, leaves no branch: loops over it vectorize.
   const Interval j = family.inertia;
-  return {numerator.lo / (numerator.lo >= 0 ? j.hi : j.lo),
-          numerator.hi / (numerator.hi >= 0 ? j.lo : j.hi)};
+  const double j_below = numerator.lo >= 0 ? j.hi : j.lo;
+  const double j_above = numerator.hi >= 0 ? j.lo : j.hi;
+  return {numerator.lo / j_below, numerator.hi / j_above};
 }
 
-// max |a - a_des| over the acceleration range.
-inline double worst_error(Interval acceleration, double a_des) {
+// Everything a nominal request's bound reports, from one body: split into
+// functions that each choose J again, GCC no longer vectorizes the loop.
+struct NominalBound {
+  Interval error_terms;  // W v + d at N_min and N_max
+  Interval numerator;
+  Interval acceleration;
+  // max |a - a_des| over the box: max(|a_min - a_des|, |a_max - a_des|), each
+  // ((Jhat - J) a_des + W v + d)/J at the J its end of the range takes.
+  // Not finite where (Jhat - J) a_des alone is beyond the doubles though
+  // a - a_des need not be (J_max far above Jhat and a huge request): then
+  // direct_worst_error stands in, outside the loops, which it would slow.
+  double worst_error;
+};
+
+inline NominalBound nominal_bound(const ModelFamily& family, double velocity, double a_des) {
+  NominalBound b;
+  b.error_terms = nominal_error_terms(family, velocity);
+  b.numerator = numerator_range(family.j_hat * a_des, b.error_terms);
+  const Interval j = family.inertia;
+  const Interval m = family.inertia_mismatch;  // Jhat - J_max, Jhat - J_min
+  const bool lo_positive = b.numerator.lo >= 0;
+  const bool hi_positive = b.numerator.hi >= 0;
+  const double j_below = lo_positive ? j.hi : j.lo;
+  const double m_below = lo_positive ? m.lo : m.hi;
+  const double j_above = hi_positive ? j.lo : j.hi;
+  const double m_above = hi_positive ? m.hi : m.lo;
+  b.acceleration = {b.numerator.lo / j_below, b.numerator.hi / j_above};
+  const double below = (m_below * a_des + b.error_terms.lo) / j_below;
+  const double above = (m_above * a_des + b.error_terms.hi) / j_above;
+  b.worst_error = std::max(std::abs(below), std::abs(above));
+  return b;
+}
+
+// The worst error from the range's own ends, where the error form overflowed.
+inline double direct_worst_error(Interval acceleration, double a_des) {
   return std::max(std::abs(acceleration.lo - a_des), std::abs(acceleration.hi - a_des));
 }
 
@@ -132,6 +253,14 @@ struct ModelResponse {
 
 Result<ModelResponse> model_response(const ModelFamily& family, const Command& command,
                                      const JointModel& model);
+
+// A model's acceleration under the nominal command, in the error form:
+// (Jhat a_des + ((Bhat - B) v + d)) / J.
+inline double model_acceleration(const ModelFamily& family, const JointModel& model,
+                                 double velocity, double a_des) {
+  return (family.j_hat * a_des + ((family.b_hat - model.damping) * velocity + model.disturbance)) /
+         model.inertia;
+}
 
 // A fixed relative position in the box, each coordinate in [-1, 1]:
 // -1 is the lower end, 0 the centre, +1 the upper end of that range.

@@ -53,12 +53,17 @@
 // decimal), amplified only where N or J cancels. The rules of parameters.hpp
 // apply at the corners: all lower ends, all upper ends, and (half-widths) the
 // widest box, Jhat and Bhat low with rJ, rB, D high. A rule monotone in each
-// input thus holds for every value ("J_min = Jhat - rJ must be > 0, got 0");
-// an ordering (J_max >= J_min) broken only within one ulp gap goes unnoticed.
+// input thus holds for every value; an ordering (J_max >= J_min) broken only
+// within one ulp gap goes unnoticed. A message shows the numbers as typed and
+// the exact value they give; where they meet a rule that a corner breaks it
+// says so ("J_min = Jhat - rJ = 1 - 0.9999999999999999 = 1e-16, but certified
+// bounds must hold for the doubles next to the typed numbers too, which give
+// J_min = Jhat - rJ = 1 - 1 = 0; J_min must be > 0").
 #pragma once
 
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "accel/bounds.hpp"
@@ -77,17 +82,21 @@ class IntervalParameterSet {
   // False for an unknown key. value.lo <= value.hi is checked on use.
   bool set(std::string_view key, Interval value);
   bool set(std::string_view key, double value) { return set(key, Interval{value, value}); }
-  // The tightest interval of doubles around the decimal text (decimal_text.hpp);
-  // the error names the key.
+  // The tightest interval of doubles around the decimal text (decimal_text.hpp),
+  // the text kept for messages; the error names the key.
   std::optional<InputError> set_decimal(std::string_view key, std::string_view text);
 
   // Every parameter at its lower (upper) end.
   [[nodiscard]] const ParameterSet& lower() const { return lower_; }
   [[nodiscard]] const ParameterSet& upper() const { return upper_; }
+  // The decimal text each parameter was set from, by index in
+  // parameter_names(); "" for one set as a double.
+  [[nodiscard]] const std::array<std::string, 13>& typed_texts() const { return texts_; }
 
  private:
   ParameterSet lower_;
   ParameterSet upper_;
+  std::array<std::string, 13> texts_;
 };
 
 // A candidate N/J as in bounds.hpp; the flags mean "may attain".

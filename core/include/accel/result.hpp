@@ -1,4 +1,5 @@
-// A value or the message saying which input rule was broken.
+// A value or the input rule that was broken: its message and the keys of
+// the parameters it concerns.
 //
 // The core reports invalid input as a value rather than an exception so that
 // every caller (the CLI, the WebAssembly binding, tests) handles it the same
@@ -12,12 +13,13 @@
 
 namespace accel {
 
-// keys: the API parameter keys (jHat, rJ, aDes, ...) of the values the broken
-// rule concerns, so that a front end can show the message beside them without
-// reading its words.
+// keys: the API keys (jHat, rJ, aDes, ...; j, b, d of a model; from, to,
+// points of a sweep) of the inputs the broken rule concerns, in the order
+// the message names them, so that a front end can place the message by them
+// rather than by its wording. Empty for a rule about no input in particular.
 struct InputError {
   std::string message;
-  std::vector<std::string> keys{};
+  std::vector<std::string> keys = {};
 };
 
 template <typename T>

@@ -20,8 +20,8 @@ struct TrajectoryBounds {
 };
 
 // The family must be validated (family_from_half_widths, resolve_family, ...).
-// A sample without a bound fails the whole call with the single-sample message,
-// its symbol indexed: "v[17] must be finite, got nan".
+// A sample without a bound fails the whole call with the single-sample
+// message, said of that sample: "sample 17: v must be a number, got nan".
 Result<TrajectoryBounds> trajectory_bounds(const ModelFamily& family,
                                            std::span<const double> velocity,
                                            std::span<const double> a_des);
