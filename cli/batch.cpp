@@ -1,5 +1,11 @@
 #include "batch.hpp"
 
+#include <poll.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,6 +15,7 @@
 #include "accel/certified.hpp"
 #include "accel/parameters.hpp"
 #include "json_line.hpp"
+#include "number.hpp"
 #include "report.hpp"
 
 namespace accel::cli {
@@ -18,7 +25,7 @@ namespace {
 constexpr std::string_view kCertified = "certified";
 
 const char* type_name(const JsonScalar& value) {
-  if (std::holds_alternative<double>(value)) return "number";
+  if (std::holds_alternative<JsonNumber>(value)) return "number";
   return std::holds_alternative<bool>(value) ? "boolean" : "string";
 }
 
@@ -26,45 +33,67 @@ const char* type_name(const JsonScalar& value) {
 InputError must_be(const JsonField& field, std::string_view what) {
   std::string message = field.key;
   message.append(" must be ").append(what).append(", got ").append(type_name(field.value));
-  return InputError{message};
+  return InputError{message, {field.key}};
 }
 
-Result<bool> certified_of(const std::vector<JsonField>& fields, bool by_default) {
-  std::optional<bool> certified;
-  for (const JsonField& field : fields) {
-    if (field.key != kCertified) continue;
-    if (certified) return InputError{"duplicate key certified"};
-    const bool* value = std::get_if<bool>(&field.value);
-    if (!value) return must_be(field, "true or false");
-    certified = *value;
-  }
-  return certified.value_or(by_default);
-}
+// The line's fields by parameter, in the order of parameter_names(), each
+// given once. Unknown and repeated keys are refused first, in the order of
+// the line, as the JS API refuses unknown keys before it reads a value.
+struct LineFields {
+  std::array<const JsonField*, 13> parameters{};
+  const JsonField* certified = nullptr;
+};
 
-// Hands every parameter field to store(field, slot) once, in both modes
-// alike; `read` is the set being filled, to catch a repeated key.
-template <class Store>
-std::optional<InputError> read_parameters(const std::vector<JsonField>& fields,
-                                          const ParameterSet& read, Store store) {
+Result<LineFields> fields_by_key(const std::vector<JsonField>& fields) {
+  LineFields by_key;
+  const auto& names = parameter_names();
   for (const JsonField& field : fields) {
-    const auto slot = parameter_field(field.key);
-    if (!slot) {
-      if (field.key == kCertified) continue;
-      return InputError{"unknown parameter " + field.key};
+    if (field.key == kCertified) {
+      if (by_key.certified) return InputError{"duplicate key certified", {field.key}};
+      by_key.certified = &field;
+      continue;
     }
-    if (read.*slot) return InputError{"duplicate parameter " + field.key};
-    if (auto error = store(field, slot)) return error;
+    std::size_t i = 0;
+    while (i < names.size() && names[i].key != field.key) ++i;
+    if (i == names.size()) return InputError{"unknown parameter " + field.key};
+    if (by_key.parameters[i]) return InputError{"duplicate parameter " + field.key, {field.key}};
+    by_key.parameters[i] = &field;
+  }
+  return by_key;
+}
+
+Result<bool> certified_of(const LineFields& fields, bool by_default) {
+  if (!fields.certified) return by_default;
+  const bool* value = std::get_if<bool>(&fields.certified->value);
+  if (!value) return must_be(*fields.certified, "true or false");
+  return *value;
+}
+
+// A JSON number as every text layer reads it (number.hpp).
+Result<double> number_of(const JsonField& field, const JsonNumber& number) {
+  if (number.underflows) return InputError{underflow_message(field.key, number.text), {field.key}};
+  return number.value;
+}
+
+// Hands every parameter given to store(field, index) in key order, for both modes.
+template <class Store>
+std::optional<InputError> read_parameters(const LineFields& fields, Store store) {
+  for (std::size_t i = 0; i < fields.parameters.size(); ++i) {
+    if (!fields.parameters[i]) continue;
+    if (auto error = store(*fields.parameters[i], i)) return error;
   }
   return std::nullopt;
 }
 
-Result<ParameterSet> parameters_of(const std::vector<JsonField>& fields) {
+Result<ParameterSet> parameters_of(const LineFields& fields) {
   ParameterSet parameters;
   const auto error = read_parameters(
-      fields, parameters, [&](const JsonField& field, auto slot) -> std::optional<InputError> {
-        const double* value = std::get_if<double>(&field.value);
-        if (!value) return must_be(field, "a number");
-        parameters.*slot = *value;
+      fields, [&](const JsonField& field, std::size_t i) -> std::optional<InputError> {
+        const JsonNumber* number = std::get_if<JsonNumber>(&field.value);
+        if (!number) return must_be(field, "a number");
+        const auto value = number_of(field, *number);
+        if (!value.ok()) return value.input_error();
+        parameters.*parameter_names()[i].field = value.value();
         return std::nullopt;
       });
   if (error) return *error;
@@ -72,12 +101,14 @@ Result<ParameterSet> parameters_of(const std::vector<JsonField>& fields) {
 }
 
 // A number is that double exactly, a string the exact decimal it spells.
-Result<IntervalParameterSet> interval_parameters_of(const std::vector<JsonField>& fields) {
+Result<IntervalParameterSet> interval_parameters_of(const LineFields& fields) {
   IntervalParameterSet parameters;
   const auto error = read_parameters(
-      fields, parameters.lower(), [&](const JsonField& field, auto) -> std::optional<InputError> {
-        if (const double* value = std::get_if<double>(&field.value)) {
-          parameters.set(field.key, *value);
+      fields, [&](const JsonField& field, std::size_t) -> std::optional<InputError> {
+        if (const JsonNumber* number = std::get_if<JsonNumber>(&field.value)) {
+          const auto value = number_of(field, *number);
+          if (!value.ok()) return value.input_error();
+          parameters.set(field.key, value.value());
           return std::nullopt;
         }
         if (const std::string* text = std::get_if<std::string>(&field.value)) {
@@ -89,58 +120,76 @@ Result<IntervalParameterSet> interval_parameters_of(const std::vector<JsonField>
   return parameters;
 }
 
-std::string certified_answer(const std::vector<JsonField>& fields) {
+std::string certified_answer(const LineFields& fields) {
   const auto parameters = interval_parameters_of(fields);
-  if (!parameters.ok()) return error_line(parameters.error());
+  if (!parameters.ok()) return error_line(parameters.input_error());
   const auto bounds = certified_bounds(parameters.value());
-  if (!bounds.ok()) return error_line(bounds.error());
+  if (!bounds.ok()) return error_line(bounds.input_error());
   return batch_line(bounds.value());
+}
+
+// Whether more input can be read at once: answers are held while it can,
+// so that a stream under load is written in large blocks, and sent as soon
+// as it cannot, so that a program waiting for its answer gets it.
+bool input_ready(int fd) {
+  pollfd ready{fd, POLLIN, 0};
+  return poll(&ready, 1, 0) > 0;
+}
+
+bool write_all(std::FILE* out, const std::string& text) {
+  return std::fwrite(text.data(), 1, text.size(), out) == text.size() && std::fflush(out) == 0;
 }
 
 }  // namespace
 
 std::string batch_answer(std::string_view line, bool certified) {
   const auto fields = parse_flat_object(line);
-  if (!fields.ok()) return error_line(fields.error());
-  const auto certified_line = certified_of(fields.value(), certified);
-  if (!certified_line.ok()) return error_line(certified_line.error());
-  if (certified_line.value()) return certified_answer(fields.value());
-  const auto parameters = parameters_of(fields.value());
-  if (!parameters.ok()) return error_line(parameters.error());
+  if (!fields.ok()) return error_line(fields.input_error());
+  const auto by_key = fields_by_key(fields.value());
+  if (!by_key.ok()) return error_line(by_key.input_error());
+  const auto certified_line = certified_of(by_key.value(), certified);
+  if (!certified_line.ok()) return error_line(certified_line.input_error());
+  if (certified_line.value()) return certified_answer(by_key.value());
+  const auto parameters = parameters_of(by_key.value());
+  if (!parameters.ok()) return error_line(parameters.input_error());
   const auto c = resolve_case(parameters.value());
-  if (!c.ok()) return error_line(c.error());
+  if (!c.ok()) return error_line(c.input_error());
   const auto bounds = acceleration_bounds(c.value().family, c.value().command);
-  if (!bounds.ok()) return error_line(bounds.error());
+  if (!bounds.ok()) return error_line(bounds.input_error());
   return batch_line(bounds.value());
 }
 
-void run_batch(std::FILE* in, std::FILE* out, bool certified) {
+bool run_batch(std::FILE* in, std::FILE* out, bool certified) {
+  constexpr std::size_t kHeld = 1 << 20;
+  const int fd = fileno(in);
   std::string line;
   std::string answers;
   char chunk[1 << 16];
-  std::size_t got = 0;
-  const auto answer = [&] {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    answers += batch_answer(line, certified);
-    answers += '\n';
-    line.clear();
-    if (answers.size() > (1 << 20)) {
-      std::fwrite(answers.data(), 1, answers.size(), out);
+  while (true) {
+    const ssize_t got = read(fd, chunk, sizeof chunk);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    std::string_view rest(chunk, static_cast<std::size_t>(got));
+    for (std::size_t end; (end = rest.find('\n')) != std::string_view::npos;) {
+      line.append(rest.substr(0, end));
+      rest.remove_prefix(end + 1);
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      answers += batch_answer(line, certified);
+      answers += '\n';
+      line.clear();
+    }
+    line.append(rest);
+    if (answers.size() > kHeld || (!answers.empty() && !input_ready(fd))) {
+      if (!write_all(out, answers)) return false;
       answers.clear();
     }
-  };
-  while ((got = std::fread(chunk, 1, sizeof chunk, in)) > 0) {
-    for (std::size_t i = 0; i < got; ++i) {
-      if (chunk[i] == '\n') {
-        answer();
-      } else {
-        line += chunk[i];
-      }
-    }
   }
-  if (!line.empty()) answer();
-  std::fwrite(answers.data(), 1, answers.size(), out);
-  std::fflush(out);
+  if (!line.empty()) {
+    if (line.back() == '\r') line.pop_back();
+    answers += batch_answer(line, certified);
+    answers += '\n';
+  }
+  return write_all(out, answers);
 }
 
 }  // namespace accel::cli

@@ -12,6 +12,10 @@ namespace accel::cli {
 // nothing and `certified` (the run's --certified) is set.
 std::string batch_answer(std::string_view line, bool certified = false);
 
-void run_batch(std::FILE* in, std::FILE* out, bool certified = false);
+// Answers every line of `in` on `out`. The answers are held while more input
+// is ready and written as soon as none is, so each line's answer arrives
+// before the next line is read when lines come one at a time. False when
+// writing failed (errno says why); the rest of the input is then left unread.
+bool run_batch(std::FILE* in, std::FILE* out, bool certified = false);
 
 }  // namespace accel::cli

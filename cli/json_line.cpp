@@ -2,8 +2,9 @@
 
 #include <charconv>
 #include <cstdint>
-#include <cstdlib>
 #include <optional>
+
+#include "number.hpp"
 
 namespace accel::cli {
 namespace {
@@ -38,12 +39,20 @@ void append_utf8(std::string& out, std::uint32_t code) {
   } else if (code < 0x800) {
     out += static_cast<char>(0xC0 | (code >> 6));
     out += static_cast<char>(0x80 | (code & 0x3F));
-  } else {
+  } else if (code < 0x10000) {
     out += static_cast<char>(0xE0 | (code >> 12));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (code >> 18));
+    out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
     out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
     out += static_cast<char>(0x80 | (code & 0x3F));
   }
 }
+
+bool is_high_surrogate(std::uint32_t code) { return code >= 0xD800 && code <= 0xDBFF; }
+bool is_low_surrogate(std::uint32_t code) { return code >= 0xDC00 && code <= 0xDFFF; }
 
 class Reader {
  public:
@@ -113,8 +122,9 @@ class Reader {
     return std::nullopt;
   }
 
-  // JSON's number grammar, then std::from_chars for the correctly rounded value.
-  std::optional<double> number() {
+  // JSON's number grammar, then the nearest double as every reader of text
+  // takes it (number.hpp).
+  std::optional<JsonNumber> number() {
     const std::size_t start = pos_;
     const auto digits = [&] {
       const std::size_t from = pos_;
@@ -133,20 +143,13 @@ class Reader {
       if (!consume('+')) consume('-');
       if (!digits()) return reject(start);
     }
-    double value = 0;
-    const char* first = text_.data() + start;
-    const char* last = text_.data() + pos_;
-    const auto parsed = std::from_chars(first, last, value);
-    // Out of range is overflow (strtod gives infinity, which the core then
-    // reports as non-finite) or underflow (strtod gives the subnormal or zero).
-    if (parsed.ec == std::errc::result_out_of_range) {
-      return std::strtod(std::string(first, last).c_str(), nullptr);
-    }
-    if (parsed.ec != std::errc{} || parsed.ptr != last) return reject(start);
-    return value;
+    const std::string_view text = text_.substr(start, pos_ - start);
+    const auto value = cli::number(text);
+    if (!value) return reject(start);
+    return JsonNumber{value->value, value->underflows, text};
   }
 
-  std::optional<double> reject(std::size_t start) {
+  std::nullopt_t reject(std::size_t start) {
     pos_ = start;
     return std::nullopt;
   }
@@ -155,16 +158,18 @@ class Reader {
     if (!consume('"')) return std::nullopt;
     std::string out;
     while (pos_ < text_.size()) {
+      const std::size_t at = pos_;  // where a bad byte is reported
       const char c = text_[pos_++];
       if (c == '"') return out;
-      if (static_cast<unsigned char>(c) < 0x20)
-        return bad_string("a control character in a string");
+      if (static_cast<unsigned char>(c) < 0x20) {
+        return bad_string("a control character in a string", at);
+      }
       if (static_cast<unsigned char>(c) >= 0x80) {
         // JSON text is UTF-8, and answers quote keys back: pass on only valid UTF-8.
-        const std::size_t length = utf8_length(text_.substr(pos_ - 1));
-        if (length == 0) return bad_string("invalid UTF-8 in a string");
-        out.append(text_.substr(pos_ - 1, length));
-        pos_ += length - 1;
+        const std::size_t length = utf8_length(text_.substr(at));
+        if (length == 0) return bad_string("invalid UTF-8 in a string", at);
+        out.append(text_.substr(at, length));
+        pos_ = at + length;
         continue;
       }
       if (c != '\\') {
@@ -195,27 +200,43 @@ class Reader {
           out += '\t';
           break;
         case 'u': {
-          std::uint32_t code = 0;
-          const auto hex = text_.substr(pos_, 4);
-          const auto parsed = std::from_chars(hex.data(), hex.data() + hex.size(), code, 16);
-          if (hex.size() != 4 || parsed.ptr != hex.data() + 4)
-            return bad_string("a bad \\u escape");
-          // No parameter name needs a surrogate pair; a lone one is not text.
-          if (code >= 0xD800 && code <= 0xDFFF) return bad_string("a surrogate \\u escape");
-          pos_ += 4;
-          append_utf8(out, code);
+          auto code = hex4();
+          if (!code) return bad_string("a bad \\u escape", at);
+          // A pair of surrogate escapes spells one code point above U+FFFF.
+          if (is_high_surrogate(*code) && text_.substr(pos_, 2) == "\\u") {
+            const std::size_t low_at = pos_;
+            pos_ += 2;
+            const auto low = hex4();
+            if (!low) return bad_string("a bad \\u escape", low_at);
+            if (!is_low_surrogate(*low)) return bad_string("a lone surrogate \\u escape", at);
+            code = 0x10000 + ((*code - 0xD800) << 10) + (*low - 0xDC00);
+          } else if (is_high_surrogate(*code) || is_low_surrogate(*code)) {
+            return bad_string("a lone surrogate \\u escape", at);
+          }
+          append_utf8(out, *code);
           break;
         }
         default:
-          return bad_string("a bad escape in a string");
+          return bad_string("a bad escape in a string", at);
       }
     }
-    return bad_string("an unterminated string");
+    return bad_string("an unterminated string", text_.size());
   }
 
-  // Stops reading a string: what was wrong, for the message.
-  std::nullopt_t bad_string(const char* what) {
+  // The four hex digits after "\\u", consumed.
+  std::optional<std::uint32_t> hex4() {
+    std::uint32_t code = 0;
+    const auto hex = text_.substr(pos_, 4);
+    const auto parsed = std::from_chars(hex.data(), hex.data() + hex.size(), code, 16);
+    if (hex.size() != 4 || parsed.ptr != hex.data() + 4) return std::nullopt;
+    pos_ += 4;
+    return code;
+  }
+
+  // Stops reading a string: what was wrong and where, for the message.
+  std::nullopt_t bad_string(const char* what, std::size_t at) {
     in_string_ = what;
+    pos_ = at;
     return std::nullopt;
   }
 

@@ -11,7 +11,15 @@
 
 namespace accel::cli {
 
-using JsonScalar = std::variant<double, bool, std::string>;
+// A number as read (number.hpp), and its text in the line for messages.
+struct JsonNumber {
+  double value;
+  bool underflows;
+  std::string_view text;
+};
+
+// Numbers and strings point into the line they were read from.
+using JsonScalar = std::variant<JsonNumber, bool, std::string>;
 
 struct JsonField {
   std::string key;

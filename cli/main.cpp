@@ -1,11 +1,13 @@
 // accel-bounds: the acceleration bound of the lesson from the command line.
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "accel/certified.hpp"
 #include "accel/parameters.hpp"
@@ -60,12 +62,23 @@ exactly) or decimal strings ("0.2", the real 0.2): {"torque": [lo, hi],
 each end is the nearest double)}. After --certified --batch every line is,
 unless it says "certified": false.
 
---trajectory reads CSV: the header v,a_des, then one sample a line. It writes
-v,a_des,torque,a_min,a_max,worst_error for every sample, under the nominal
-command and the box given by the box flags. The file's errors name the line;
-the bound's name the sample: v[i] is the sample on line i + 2.
+--trajectory reads CSV: the header v,a_des, then one sample a line (blank
+lines may end the file). It writes v,a_des,torque,a_min,a_max,worst_error for
+every sample, under the nominal command and the box given by the box flags.
+The file's errors name the line; the bound's name the sample: sample i is on
+line i + 2.
 
-Exit status: 0 on success, 2 on invalid input or usage.
+Every number is read as its nearest double in plain mode; one beyond the
+largest double is refused by the rule it breaks, and a nonzero one closer to
+0 than the smallest (1e-400) is refused as such rather than read as 0. Each
+option may be given once. Invalid input names the rule it breaks, in one
+order: the parameters' presence, each one a finite number (in the order
+jHat, bHat, rJ, rB, dMax, jMin, jMax, bMin, bMax, dMin, v, aDes, torque), the
+box, the command, the bound. With --json the error is also written as
+{"error": "...", "keys": [...]} on stdout, keys naming the parameters.
+
+Exit status: 0 on success, 1 when the output cannot be written (a full disk,
+a closed pipe), 2 on invalid input or usage.
 )";
 
 // --j-hat for jHat, --d-max for dMax: one flag for every parameter key.
@@ -94,9 +107,27 @@ struct Options {
   std::optional<std::string> trajectory;  // the CSV file, - for stdin
 };
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "accel-bounds: %s\n(see accel-bounds --help)\n", message.c_str());
+// Set by main once the options are read: whether the case's errors go to
+// stdout as JSON too.
+bool json_errors = false;
+
+int usage_error(const InputError& error) {
+  std::fprintf(stderr, "accel-bounds: %s\n(see accel-bounds --help)\n", error.message.c_str());
+  if (json_errors) std::printf("%s\n", cli::error_line(error).c_str());
   return 2;
+}
+int usage_error(const std::string& message) { return usage_error(InputError{message}); }
+
+// The output is lost if it cannot be written: say so and fail.
+int written(bool ok) {
+  if (ok && std::fflush(stdout) == 0 && !std::ferror(stdout)) return 0;
+  const int error = errno;
+  std::fprintf(stderr, "accel-bounds: cannot write the output: %s\n",
+               error != 0 ? std::strerror(error) : "write error");
+  return 1;
+}
+int print(const std::string& text) {
+  return written(std::fwrite(text.data(), 1, text.size(), stdout) == text.size());
 }
 
 // The lesson's default case, as text so that both modes read the defaults as
@@ -117,24 +148,38 @@ ParameterTexts with_defaults(ParameterTexts given) {
   return given;
 }
 
+// A flag's number, read as every text layer reads one (number.hpp).
+Result<double> flag_number(std::string_view flag, const std::string& text,
+                           std::vector<std::string> keys = {}) {
+  const auto value = cli::number(text);
+  if (!value) {
+    std::string message(flag);
+    return InputError{message.append(" expects a number, got '").append(text).append("'"), keys};
+  }
+  if (value->underflows) return InputError{cli::underflow_message(flag, text), keys};
+  return value->value;
+}
+
+// Both modes read the parameters in the core's key order, so that the first
+// one refused is the one the JS API refuses first.
 Result<ParameterSet> plain_parameters(const ParameterTexts& texts) {
   ParameterSet parameters;
-  for (const auto& [key, text] : texts) {
-    const auto value = cli::number(text);
-    if (!value) {
-      std::string message = flag_for(key);
-      message.append(" expects a number, got '").append(text).append("'");
-      return InputError{message};
-    }
-    parameters.*parameter_field(key) = *value;
+  for (const ParameterName& name : parameter_names()) {
+    const auto text = texts.find(name.key);
+    if (text == texts.end()) continue;
+    const auto value = flag_number(flag_for(name.key), text->second, {std::string(name.key)});
+    if (!value.ok()) return value.input_error();
+    parameters.*name.field = value.value();
   }
   return parameters;
 }
 
 Result<IntervalParameterSet> certified_parameters(const ParameterTexts& texts) {
   IntervalParameterSet parameters;
-  for (const auto& [key, text] : texts) {
-    if (auto error = parameters.set_decimal(key, text)) return *error;
+  for (const ParameterName& name : parameter_names()) {
+    const auto text = texts.find(name.key);
+    if (text == texts.end()) continue;
+    if (auto error = parameters.set_decimal(name.key, text->second)) return *error;
   }
   return parameters;
 }
@@ -152,7 +197,7 @@ Result<std::optional<JointModel>> selected_model(const Options& options,
   }
   if (s.size() == 3 && all("--s-j", "--s-b", "--s-d")) {
     const auto model = model_at(family, {s.at("--s-j"), s.at("--s-b"), s.at("--s-d")});
-    if (!model.ok()) return InputError{model.error()};
+    if (!model.ok()) return model.input_error();
     return std::optional<JointModel>{model.value()};
   }
   return InputError{"give all of --actual-j, --actual-b, --actual-d or all of --s-j, --s-b, --s-d"};
@@ -160,24 +205,21 @@ Result<std::optional<JointModel>> selected_model(const Options& options,
 
 int run_single(const Options& options) {
   const auto parameters = plain_parameters(with_defaults(options.parameters));
-  if (!parameters.ok()) return usage_error(parameters.error());
+  if (!parameters.ok()) return usage_error(parameters.input_error());
   const auto c = resolve_case(parameters.value());
-  if (!c.ok()) return usage_error(c.error());
+  if (!c.ok()) return usage_error(c.input_error());
   const auto bounds = acceleration_bounds(c.value().family, c.value().command);
-  if (!bounds.ok()) return usage_error(bounds.error());
+  if (!bounds.ok()) return usage_error(bounds.input_error());
   const auto model = selected_model(options, c.value().family);
-  if (!model.ok()) return usage_error(model.error());
+  if (!model.ok()) return usage_error(model.input_error());
   std::optional<cli::SelectedModel> selected;
   if (model.value()) {
     const auto response = model_response(c.value().family, c.value().command, *model.value());
-    if (!response.ok()) return usage_error(response.error());
+    if (!response.ok()) return usage_error(response.input_error());
     selected = cli::SelectedModel{*model.value(), response.value()};
   }
-  const std::string out = options.json
-                              ? cli::json_report(c.value(), bounds.value(), selected) + "\n"
-                              : cli::human_report(c.value(), bounds.value(), selected);
-  std::fputs(out.c_str(), stdout);
-  return 0;
+  return print(options.json ? cli::json_report(c.value(), bounds.value(), selected) + "\n"
+                            : cli::human_report(c.value(), bounds.value(), selected));
 }
 
 // Certified mode bounds the box, so a single model is no part of it.
@@ -188,9 +230,9 @@ int run_certified(const Options& options) {
         "it");
   }
   const auto parameters = certified_parameters(with_defaults(options.parameters));
-  if (!parameters.ok()) return usage_error(parameters.error());
+  if (!parameters.ok()) return usage_error(parameters.input_error());
   const auto bounds = certified_bounds(parameters.value());
-  if (!bounds.ok()) return usage_error(bounds.error());
+  if (!bounds.ok()) return usage_error(bounds.input_error());
   std::string out;
   if (options.json) {
     out = cli::json_report(bounds.value());
@@ -198,8 +240,7 @@ int run_certified(const Options& options) {
   } else {
     out = cli::human_report(parameters.value(), bounds.value());
   }
-  std::fputs(out.c_str(), stdout);
-  return 0;
+  return print(out);
 }
 
 int run_trajectory(const Options& options) {
@@ -212,17 +253,18 @@ int run_trajectory(const Options& options) {
     return usage_error("--trajectory takes only the box options: v and a_des come from the file");
   }
   const auto parameters = plain_parameters(with_defaults(options.parameters));
-  if (!parameters.ok()) return usage_error(parameters.error());
+  if (!parameters.ok()) return usage_error(parameters.input_error());
   const auto family = resolve_family(parameters.value());
-  if (!family.ok()) return usage_error(family.error());
+  if (!family.ok()) return usage_error(family.input_error());
   const std::string& path = *options.trajectory;
   std::FILE* in = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
   if (!in) return usage_error("cannot read " + path);
-  const auto error = cli::run_trajectory(family.value(), in, stdout);
+  const auto outcome = cli::run_trajectory(family.value(), in, stdout);
   if (in != stdin) std::fclose(in);
-  if (!error) return 0;
-  std::string message = path == "-" ? "stdin" : path;
-  return usage_error(message.append(": ").append(*error));
+  if (outcome.ok()) return written(outcome.value());
+  InputError error = outcome.input_error();
+  error.message = (path == "-" ? "stdin" : path) + ": " + error.message;
+  return usage_error(error);
 }
 
 }  // namespace
@@ -252,6 +294,7 @@ int main(int argc, char** argv) {
     }
     if (arg == "--trajectory") {
       if (i + 1 >= argc) return usage_error("--trajectory expects a file name (- for stdin)");
+      if (options.trajectory) return usage_error("--trajectory is given twice; give it once");
       options.trajectory = argv[++i];
       continue;
     }
@@ -266,17 +309,37 @@ int main(int argc, char** argv) {
     if (!key && !(selection && known_selection)) {
       return usage_error("unknown option " + std::string(arg));
     }
-    if (i + 1 >= argc) return usage_error(std::string(arg) + " expects a number");
+    // A selection flag's key is the API's: --actual-j is the model's j, --s-j is sJ.
+    std::vector<std::string> keys;
+    if (key) {
+      keys.emplace_back(*key);
+    } else if (arg.rfind("--s-", 0) == 0) {
+      keys.push_back(
+          {'s', static_cast<char>(std::toupper(static_cast<unsigned char>(arg.back())))});
+    } else {
+      keys.emplace_back(1, arg.back());
+    }
+    if (i + 1 >= argc) return usage_error(InputError{std::string(arg) + " expects a number", keys});
     const char* text = argv[++i];
+    // A repeat would otherwise silently replace the first value, where
+    // --batch refuses a repeated key.
+    const auto earlier = key ? options.parameters.find(*key) : options.parameters.end();
+    const bool repeated =
+        key ? earlier != options.parameters.end() : options.selection.count(std::string(arg)) > 0;
+    if (repeated) {
+      std::string message(arg);
+      message.append(" is given twice");
+      if (key)
+        message.append(" (").append(earlier->second).append(", then ").append(text).append(")");
+      return usage_error(InputError{message.append("; give each option once"), keys});
+    }
     if (key) {
       options.parameters[*key] = text;
       continue;
     }
-    const auto value = cli::number(text);
-    if (!value) {
-      return usage_error(std::string(arg) + " expects a number, got '" + text + "'");
-    }
-    options.selection[std::string(arg)] = *value;
+    const auto value = flag_number(arg, text, keys);
+    if (!value.ok()) return usage_error(value.input_error());
+    options.selection[std::string(arg)] = value.value();
   }
   if (alone) {
     const bool batch = *alone == "--batch";
@@ -285,13 +348,11 @@ int main(int argc, char** argv) {
       return usage_error(
           message.append(" takes no other options").append(batch ? " but --certified" : ""));
     }
-    if (batch) {
-      cli::run_batch(stdin, stdout, options.certified);
-    } else {
-      std::fputs(cli::seed_example_output().c_str(), stdout);
-    }
-    return 0;
+    if (batch) return written(cli::run_batch(stdin, stdout, options.certified));
+    return print(cli::seed_example_output());
   }
   if (options.trajectory) return run_trajectory(options);
+  // The case's own errors, not the options', are the --json output then.
+  json_errors = options.json;
   return options.certified ? run_certified(options) : run_single(options);
 }

@@ -8,23 +8,35 @@
 namespace accel::cli {
 namespace {
 
-// The lesson's display: six decimals.
-std::string six(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.6f", value);
-  return buffer;
+// Six decimals in the notation the page uses too (notation_for in
+// decimal_text.hpp): fixed, or scientific from 1e6 up and, away from zero,
+// below 1e-4, so that a report's width is bounded and a tiny value is not
+// shown as 0.000000. An interval's ends share its notation.
+
+// The lesson's display: six decimals rounded to nearest, as its Python
+// example prints them, but a zero never signed.
+std::string six(double value, Notation notation) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, notation == Notation::fixed ? "%.6f" : "%.6e", value);
+  std::string text = buffer;
+  if (text == "-0.000000") text.erase(0, 1);
+  return text;
 }
+std::string six(double value) { return six(value, notation_for({value, value})); }
 
 std::string range(Interval value) {
+  const Notation notation = notation_for(value);
+  // Appended piece by piece: "[" + std::string trips a false GCC 12 -Wrestrict
+  // warning (GCC bug 105329).
   std::string text = "[";
-  text += six(value.lo);
+  text += six(value.lo, notation);
   text += ", ";
-  text += six(value.hi);
+  text += six(value.hi, notation);
   text += "]";
   return text;
 }
 
-// Six decimals too, but a certified interval must still contain the truth.
+// Certified: rounded outward, so that a printed interval still contains the truth.
 std::string outward(Interval value) { return format_outward(value, 6); }
 
 const char* end_name(End end) { return end == End::min ? "min" : "max"; }
@@ -162,6 +174,13 @@ std::string json_report(const Case& c, const AccelerationBounds& bounds,
   write_summary(json, bounds);
   write_candidates(json, bounds.candidates);
   write_box(json, c.family.inertia, c.family.damping, c.family.disturbance);
+  // How far each end may be from the exact value (bounds.hpp, Accuracy).
+  const Accuracy& accuracy = bounds.accuracy;
+  json.key("errorBound").begin_object();
+  json.key("numerator").interval({accuracy.numerator.at_min, accuracy.numerator.at_max});
+  json.key("acceleration").interval({accuracy.acceleration.at_min, accuracy.acceleration.at_max});
+  if (accuracy.worst_error) json.key("worstError").number(*accuracy.worst_error);
+  json.end_object();
   if (selected) {
     const ModelResponse& r = selected->response;
     json.key("selected").begin_object();
@@ -215,7 +234,7 @@ std::string human_report(const IntervalParameterSet& inputs, const CertifiedBoun
   out += acceleration_line(outward(bounds.acceleration));
   if (bounds.worst_error) {
     out += "Worst absolute error: at most ";
-    out += format_up(*bounds.worst_error, 6);
+    out += format_up(*bounds.worst_error, 6, notation_for({*bounds.worst_error, *bounds.worst_error}));
     out += " rad/s²\n";
   }
   out += bounds.tightest
@@ -238,9 +257,12 @@ std::string json_report(const CertifiedBounds& bounds) {
 
 std::string batch_line(const CertifiedBounds& bounds) { return summary_line(bounds); }
 
-std::string error_line(std::string_view message) {
+std::string error_line(const InputError& error) {
   JsonWriter json;
-  json.begin_object().key("error").text(message).end_object();
+  json.begin_object().key("error").text(error.message);
+  json.key("keys").begin_array();
+  for (const std::string& key : error.keys) json.text(key);
+  json.end_array().end_object();
   return json.str();
 }
 

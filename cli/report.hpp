@@ -1,5 +1,7 @@
 // The CLI's outputs for one case: a readable report, one JSON object, and
-// the short JSON line of --batch; each plain or certified.
+// the short JSON line of --batch; each plain or certified. The report shows
+// six decimals, in scientific notation (1.000000e+100) from 1e6 up and below
+// 1e-4 as the page does, a certified end rounded outward in either.
 #pragma once
 
 #include <optional>
@@ -26,6 +28,7 @@ std::string batch_line(const AccelerationBounds& bounds);
 std::string human_report(const IntervalParameterSet& inputs, const CertifiedBounds& bounds);
 std::string json_report(const CertifiedBounds& bounds);
 std::string batch_line(const CertifiedBounds& bounds);
-std::string error_line(std::string_view message);
+// {"error": message, "keys": [...]}, the keys of the parameters it concerns.
+std::string error_line(const InputError& error);
 
 }  // namespace accel::cli

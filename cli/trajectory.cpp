@@ -1,6 +1,7 @@
 #include "trajectory.hpp"
 
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "accel/number_text.hpp"
@@ -25,17 +26,24 @@ std::string read_all(std::FILE* in) {
   return text;
 }
 
-InputError line_error(std::size_t line, std::string_view what, std::string_view got) {
+InputError line_error(std::size_t line, std::string_view what, std::string_view got,
+                      std::vector<std::string> keys = {}) {
   std::string message = "line ";
   message.append(std::to_string(line)).append(": ").append(what);
   message.append(", got '").append(got).append("'");
-  return InputError{message};
+  return InputError{message, std::move(keys)};
+}
+
+bool blank(std::string_view text) {
+  return text.find_first_not_of("\r\n") == std::string_view::npos;
 }
 
 Result<Samples> parse_samples(std::string_view text) {
   Samples samples;
   std::size_t line_number = 0;
-  while (!text.empty()) {
+  // Blank lines may end the file (an editor's last newline); elsewhere a
+  // blank line is a missing sample.
+  while (!text.empty() && !(line_number > 0 && blank(text))) {
     const std::size_t end = text.find('\n');
     std::string_view line = text.substr(0, end);
     text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
@@ -45,18 +53,28 @@ Result<Samples> parse_samples(std::string_view text) {
       continue;
     }
     const std::size_t comma = line.find(',');
-    const auto v = number(line.substr(0, comma));
-    const auto a_des =
-        comma == std::string_view::npos ? std::nullopt : number(line.substr(comma + 1));
+    const std::string_view v_text = line.substr(0, comma);
+    const std::string_view a_text =
+        comma == std::string_view::npos ? std::string_view{} : line.substr(comma + 1);
+    const auto v = number(v_text);
+    const auto a_des = comma == std::string_view::npos ? std::nullopt : number(a_text);
     if (!v || !a_des) return line_error(line_number, "expected two numbers v,a_des", line);
-    samples.velocity.push_back(*v);
-    samples.a_des.push_back(*a_des);
+    for (const auto& [value, name, field] :
+         {std::tuple{*v, "v", v_text}, {*a_des, "a_des", a_text}}) {
+      if (!value.underflows) continue;
+      std::string message = "line " + std::to_string(line_number) + ": ";
+      return InputError{message + underflow_message(name, field),
+                        {name == std::string_view("v") ? "v" : "aDes"}};
+    }
+    samples.velocity.push_back(v->value);
+    samples.a_des.push_back(a_des->value);
   }
   if (line_number == 0) return line_error(1, "expected the header v,a_des", "");
   return samples;
 }
 
-void write_bounds(std::FILE* out, const Samples& samples, const TrajectoryBounds& bounds) {
+// False when the output could not be written.
+bool write_bounds(std::FILE* out, const Samples& samples, const TrajectoryBounds& bounds) {
   std::string text(kHeader);
   text.append(",torque,a_min,a_max,worst_error\n");
   for (std::size_t i = 0; i < samples.velocity.size(); ++i) {
@@ -66,23 +84,21 @@ void write_bounds(std::FILE* out, const Samples& samples, const TrajectoryBounds
     }
     text.back() = '\n';
     if (text.size() > (1 << 20)) {
-      std::fwrite(text.data(), 1, text.size(), out);
+      if (std::fwrite(text.data(), 1, text.size(), out) != text.size()) return false;
       text.clear();
     }
   }
-  std::fwrite(text.data(), 1, text.size(), out);
+  return std::fwrite(text.data(), 1, text.size(), out) == text.size();
 }
 
 }  // namespace
 
-std::optional<std::string> run_trajectory(const ModelFamily& family, std::FILE* in,
-                                          std::FILE* out) {
+Result<bool> run_trajectory(const ModelFamily& family, std::FILE* in, std::FILE* out) {
   const auto samples = parse_samples(read_all(in));
-  if (!samples.ok()) return samples.error();
+  if (!samples.ok()) return samples.input_error();
   const auto bounds = trajectory_bounds(family, samples.value().velocity, samples.value().a_des);
-  if (!bounds.ok()) return bounds.error();
-  write_bounds(out, samples.value(), bounds.value());
-  return std::nullopt;
+  if (!bounds.ok()) return bounds.input_error();
+  return write_bounds(out, samples.value(), bounds.value());
 }
 
 }  // namespace accel::cli

@@ -164,11 +164,10 @@ TEST(CliCertified, BatchLineIsTheReadmeExampleByteForByte) {
   const std::string plain_false =
       R"({"jHat":1,"bHat":0.2,"rJ":0.2,"rB":0.1,"dMax":0.2,"v":1,"aDes":1,"certified":false})";
   const std::string plain_answer = run_cli("--batch", plain + "\n").out;
-  EXPECT_EQ(
-      plain_answer,
-      R"({"torque":1.2,"numerator":[0.7,1.2999999999999998],"acceleration":[0.5833333333333334,)"
-      R"(1.6249999999999998],"worstError":0.6249999999999998})"
-      "\n");
+  EXPECT_EQ(plain_answer,
+            R"({"torque":1.2,"numerator":[0.7,1.3],"acceleration":[0.5833333333333334,1.625],)"
+            R"("worstError":0.625})"
+            "\n");
   const CliRun both = run_cli("--certified --batch", unmarked + "\n" + plain_false + "\n");
   ASSERT_EQ(both.status, 0) << both.err;
   EXPECT_EQ(both.out, answer + "\n" + plain_answer);
@@ -197,13 +196,18 @@ TEST(CliCertified, InfinitiesAreWrittenAs1e999) {
                      R"({"torque":[-1e+300,-1e+300],"numerator":[-1e+300,-1e+300],)"
                      R"("acceleration":[-1e999,-1e+300],"worstError":1e999,"tightest":true})"
                      "\n");
-  // Plain output too: a_min - a_des overflows in the worst error.
+  // Plain bounds have no enclosure to widen: a worst error beyond the
+  // doubles is refused like every other quantity (a_min - a_des overflows).
   const CliRun plain = run_cli(
       "--batch",
       R"({"jHat":1,"bHat":0,"jMin":0.6,"jMax":1,"bMin":0,"bMax":0,"dMin":-1.7e308,"dMax":0,)"
       R"("v":0,"aDes":1e308})"
       "\n");
-  EXPECT_NE(plain.out.find(R"("worstError":1e999})"), std::string::npos) << plain.out;
+  EXPECT_EQ(plain.out,
+            R"j({"error":"worst error = |a_min - a_des| = |-1.1666666666666665e+308 - 1e+308| is )j"
+            R"j(beyond the largest number this lab can hold (about 1.8e308)","keys":["jHat",)j"
+            R"j("aDes","bHat","bMax","v","dMin","jMin"]})j"
+            "\n");
 }
 
 // The seed's cases, presets and errors as --batch lines for --certified,
@@ -680,40 +684,60 @@ TEST(CliCertified, DecimalStringLinesEncloseTheExactDecimalAnswer) {
 
 TEST(CliCertified, ErrorsNameTheParameterOrTheRule) {
   const std::string good = R"({"jHat":1,"bHat":0.2,"rJ":0.2,"rB":0.1,"dMax":0.2,"v":1,"aDes":1)";
-  const std::vector<std::pair<std::string, std::string>> bad = {
-      {good + R"(,"rJ":"0,2","certified":true})", "duplicate parameter rJ"},
+  struct Bad {
+    std::string line;
+    std::string message;
+    std::vector<std::string> keys;
+  };
+  const std::vector<Bad> bad = {
+      {good + R"(,"rJ":"0,2","certified":true})", "duplicate parameter rJ", {"rJ"}},
       {R"({"jHat":1,"bHat":0.2,"rJ":"0,2","certified":true})",
-       R"(rJ: expected a decimal number such as 0.2 or -1.5e-3, got "0,2")"},
+       R"(rJ: expected a decimal number such as 0.2 or -1.5e-3, got "0,2")",
+       {"rJ"}},
       {R"({"certified":true,"v":"1e"})",
-       R"(v: expected a decimal number such as 0.2 or -1.5e-3, got "1e")"},
-      {good + R"(,"certified":"true"})", "certified must be true or false, got string"},
-      {good + R"(,"certified":1})", "certified must be true or false, got number"},
-      {good + R"(,"certified":true,"certified":false})", "duplicate key certified"},
-      {R"({"certified":true,"v":true})", "v must be a number or a decimal string, got boolean"},
-      {R"({"certified":true,"rj":1})", "unknown parameter rj"},
+       R"(v: expected a decimal number such as 0.2 or -1.5e-3, got "1e")",
+       {"v"}},
+      {good + R"(,"certified":"true"})",
+       "certified must be true or false, got string",
+       {"certified"}},
+      {good + R"(,"certified":1})", "certified must be true or false, got number", {"certified"}},
+      {good + R"(,"certified":true,"certified":false})", "duplicate key certified", {"certified"}},
+      {R"({"certified":true,"v":true})",
+       "v must be a number or a decimal string, got boolean",
+       {"v"}},
+      {R"({"certified":true,"rj":1})", "unknown parameter rj", {}},
       {R"({"jHat":"1","bHat":0.2,"rJ":"1","rB":0.1,"dMax":0.2,"v":1,"aDes":1,"certified":true})",
-       "J_min = Jhat - rJ must be > 0, got 0"},
+       "J_min = Jhat - rJ = 1 - 1 = 0 must be > 0",
+       {"jHat", "rJ"}},
+      {R"({"jHat":1,"bHat":0.2,"rJ":"0.9999999999999999","rB":0.1,"dMax":0.2,"v":1,"aDes":1,)"
+       R"("certified":true})",
+       "J_min = Jhat - rJ = 1 - 0.9999999999999999 = 1e-16, but certified bounds must hold for "
+       "the doubles next to the typed numbers too, which give J_min = Jhat - rJ = 1 - 1 = 0; "
+       "J_min must be > 0",
+       {"jHat", "rJ"}},
       {R"({"jHat":1,"bHat":0.2,"rB":0.1,"dMax":0.2,"v":1,"aDes":1,"certified":true})",
-       "missing parameter rJ"},
+       "missing parameter rJ",
+       {"rJ"}},
       // A plain line reads numbers only, as before.
-      {R"({"jHat":"1","certified":false})", "jHat must be a number, got string"},
-      {R"({"jHat":"1"})", "jHat must be a number, got string"},
+      {R"({"jHat":"1","certified":false})", "jHat must be a number, got string", {"jHat"}},
+      {R"({"jHat":"1"})", "jHat must be a number, got string", {"jHat"}},
   };
   std::string input;
-  for (const auto& [line, message] : bad) input += line + "\n";
+  for (const Bad& b : bad) input += b.line + "\n";
   const CliRun run = run_cli("--batch", input);
   ASSERT_EQ(run.status, 0) << run.err;
   const auto lines = lines_of(run.out);
   ASSERT_EQ(lines.size(), bad.size());
   for (std::size_t i = 0; i < bad.size(); ++i) {
-    EXPECT_EQ(lines[i], nlohmann::json({{"error", bad[i].second}}).dump()) << bad[i].first;
+    EXPECT_EQ(lines[i], nlohmann::json({{"error", bad[i].message}, {"keys", bad[i].keys}}).dump())
+        << bad[i].line;
   }
 
   const std::vector<std::pair<std::string, std::string>> usages = {
       {"--certified --r-j 0,2",
        R"(rJ: expected a decimal number such as 0.2 or -1.5e-3, got "0,2")"},
       {"--certified --v inf", R"(v: expected a decimal number such as 0.2 or -1.5e-3, got "inf")"},
-      {"--certified --r-j 1", "J_min = Jhat - rJ must be > 0, got 0"},
+      {"--certified --r-j 1", "J_min = Jhat - rJ = 1 - 1 = 0 must be > 0"},
       {"--certified --a-des 1 --torque 1", "give either aDes or torque, not both"},
       {"--certified --actual-j 1 --actual-b 0.2 --actual-d 0",
        "--certified bounds the whole box; a selected model (--actual-*, --s-*) is not part of it"},

@@ -1,9 +1,10 @@
 // libFuzzer target (scripts/fuzz.sh) for the input side under ASan and UBSan:
 // the first byte picks a mode. Even: the rest is a --batch line, whose
-// answer must be one line of valid JSON, an error or a well-formed result
+// answer must be one line of valid JSON, an error with its keys or a well-formed result
 // (plain or certified; 2 mod 4 answers as after --certified --batch).
 // Otherwise the rest is doubles fed to the core's validation and bounds,
 // whose results must be finite and ordered whenever they are accepted.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -30,7 +31,14 @@ void check_batch_line(std::string_view line, bool certified) {
   const auto json = accel::testing::parse_answer(answer);
   if (!json.is_object()) fail("an answer is not a JSON object: " + answer);
   if (json.contains("error")) {
-    if (!json["error"].is_string() || json.size() != 1) fail("a malformed error: " + answer);
+    // {"error": message, "keys": [parameter keys]}
+    const auto& keys = json.value("keys", nlohmann::json());
+    const bool strings =
+        keys.is_array() &&
+        std::all_of(keys.begin(), keys.end(), [](const auto& k) { return k.is_string(); });
+    if (!json["error"].is_string() || !strings || json.size() != 2) {
+      fail("a malformed error: " + answer);
+    }
     return;
   }
   const auto& a = json["acceleration"];
