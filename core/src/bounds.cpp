@@ -104,30 +104,43 @@ class Quantities {
   bool ranges_;
 };
 
+// A box as named parameters, for the rules and their messages.
+ParameterSet box_parameters(const HalfWidths& w) {
+  ParameterSet p;
+  p.j_hat = w.j_hat;
+  p.b_hat = w.b_hat;
+  p.r_j = w.r_j;
+  p.r_b = w.r_b;
+  p.d_max = w.d_max;
+  return p;
+}
+
+ParameterSet box_parameters(const BoxRanges& r) {
+  ParameterSet p;
+  p.j_hat = r.j_hat;
+  p.b_hat = r.b_hat;
+  p.j_min = r.inertia.lo;
+  p.j_max = r.inertia.hi;
+  p.b_min = r.damping.lo;
+  p.b_max = r.damping.hi;
+  p.d_min = r.disturbance.lo;
+  p.d_max = r.disturbance.hi;
+  return p;
+}
+
 // The parameters a family and a command came from, for messages: with
 // half-widths rJ, rB and D are the mismatches' upper ends exactly.
-ParameterSet parameters_of(const ModelFamily& f, std::optional<Command> c = std::nullopt) {
-  ParameterSet p;
-  p.j_hat = f.j_hat;
-  p.b_hat = f.b_hat;
-  if (f.form == BoxForm::half_widths) {
-    p.r_j = f.inertia_mismatch.hi;
-    p.r_b = f.damping_mismatch.hi;
+ParameterSet parameters_of(const ModelFamily& f, const Command& c) {
+  ParameterSet p =
+      f.form == BoxForm::half_widths
+          ? box_parameters(HalfWidths{f.j_hat, f.b_hat, f.inertia_mismatch.hi,
+                                      f.damping_mismatch.hi, f.disturbance.hi})
+          : box_parameters(BoxRanges{f.j_hat, f.b_hat, f.inertia, f.damping, f.disturbance});
+  p.velocity = c.velocity;
+  if (c.a_des) {
+    p.a_des = c.a_des;
   } else {
-    p.j_min = f.inertia.lo;
-    p.j_max = f.inertia.hi;
-    p.b_min = f.damping.lo;
-    p.b_max = f.damping.hi;
-    p.d_min = f.disturbance.lo;
-  }
-  p.d_max = f.disturbance.hi;
-  if (c) {
-    p.velocity = c->velocity;
-    if (c->a_des) {
-      p.a_des = c->a_des;
-    } else {
-      p.torque = c->torque;
-    }
+    p.torque = c.torque;
   }
   return p;
 }
@@ -356,26 +369,11 @@ Result<Command> command(const Inputs& in, const ModelFamily& family) {
 }  // namespace validation
 
 Result<ModelFamily> family_from_half_widths(const HalfWidths& w) {
-  ParameterSet p;
-  p.j_hat = w.j_hat;
-  p.b_hat = w.b_hat;
-  p.r_j = w.r_j;
-  p.r_b = w.r_b;
-  p.d_max = w.d_max;
-  return validation::family(Inputs(p));
+  return validation::family(Inputs(box_parameters(w)));
 }
 
 Result<ModelFamily> family_from_ranges(const BoxRanges& r) {
-  ParameterSet p;
-  p.j_hat = r.j_hat;
-  p.b_hat = r.b_hat;
-  p.j_min = r.inertia.lo;
-  p.j_max = r.inertia.hi;
-  p.b_min = r.damping.lo;
-  p.b_max = r.damping.hi;
-  p.d_min = r.disturbance.lo;
-  p.d_max = r.disturbance.hi;
-  return validation::family(Inputs(p));
+  return validation::family(Inputs(box_parameters(r)));
 }
 
 Result<Command> nominal_command(const ModelFamily& family, double velocity, double a_des) {
@@ -478,10 +476,11 @@ Result<ModelResponse> model_response(const ModelFamily& family, const Command& c
       command.a_des ? model_acceleration(family, model, v, *command.a_des)
                     : (command.torque + (model.disturbance - model.damping * v)) / model.inertia;
   if (!finite(response.acceleration)) {
+    // A rule about the model as a whole: no one component's key.
     return InputError{
         "the selected model's acceleration is beyond the largest number this lab "
         "can hold (about 1.8e308)",
-        {"j", "b", "d"}};
+        {}};
   }
   if (command.a_des) {
     const double a_des = *command.a_des;
@@ -540,7 +539,7 @@ std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
     if (finite(band.selected[i])) continue;
     return at_band_request(a_des[i], {"the selected model's acceleration is beyond the largest "
                                       "number this lab can hold (about 1.8e308)",
-                                      {"j", "b", "d"}});
+                                      {}});
   }
   return std::nullopt;
 }

@@ -1,10 +1,10 @@
 #include "decimal.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -419,7 +419,9 @@ double nearest(const Decimal& x) {
     side = Magnitude(capped({false, x.digits, x.exponent})).compare(midpoint(lo, hi));
   }
   // A tie goes to the even one (+inf counting as even above DBL_MAX).
-  const bool lo_even = (std::bit_cast<std::uint64_t>(lo) & 1) == 0;
+  std::uint64_t lo_bits = 0;
+  std::memcpy(&lo_bits, &lo, sizeof lo);  // std::bit_cast is missing from Emscripten 3.1.6's libc++
+  const bool lo_even = (lo_bits & 1) == 0;
   const double magnitude = side < 0 || (side == 0 && lo_even) ? lo : hi;
   return x.negative ? -magnitude : magnitude;
 }

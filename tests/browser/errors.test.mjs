@@ -51,7 +51,7 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
   const page = await openLab(lab);
   const slider = page.locator('#lab-rJ-slider');
   await slider.fill('1.2');
-  assert.match(await page.textContent('#lab-rJ-message'), /^J_min = Jhat - rJ must be > 0, got /);
+  assert.equal(await page.textContent('#lab-rJ-message'), 'J_min = Jhat - rJ = 1 - 1.2 = -0.2 must be > 0');
   assert.equal((await datasets(page)).a_max.length, 0);
   await slider.fill('0.2');
   assert.equal(await page.textContent('#lab-rJ-message'), '');
@@ -63,7 +63,7 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
 test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-jHat-box', '0.2');
-  assert.equal(await page.textContent('#lab-jHat-message'), 'J_min = Jhat - rJ must be > 0, got 0');
+  assert.equal(await page.textContent('#lab-jHat-message'), 'J_min = Jhat - rJ = 0.2 - 0.2 = 0 must be > 0');
   assert.equal(await page.textContent('#lab-rJ-message'), '');
   assert.equal(await page.getAttribute('#lab-rJ-box', 'aria-invalid'), 'true');
   assert.deepEqual(page.problems, []);

@@ -3,7 +3,7 @@
 // decimals; data-value must be the core's double, unrounded.
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
-import { EVERY_ENGINE, UNITS, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import { EVERY_ENGINE, UNITS, core, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
 
 const LAB_KEYS = new Set(['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes']);
 
@@ -110,6 +110,29 @@ describe('presets', () => {
     const nominal = await readouts(page);
     assert.equal(nominal['selected-j'].text, `1.000000 ${UNITS.inertia}`);
     assert.equal(nominal['selected-acceleration'].text, `1.000000 ${UNITS.acceleration}`);
+    assert.deepEqual(page.problems, []);
+    await page.close();
+  });
+});
+
+describe('rounding', () => {
+  const note = (page) => page.locator('[data-part="certified-note"]');
+
+  test('where plain rounding could change the digits shown, a note beside the readouts says so', async () => {
+    // N_min = 1e10 - 0.1 * 1e11 - 0.2: terms of 1e10 cancel to -0.2.
+    const params = { ...fixtures.defaults, v: -1e11, aDes: 1e10 };
+    const page = await openLab(lab, `?${new URLSearchParams(Object.entries(params).map(([k, v]) => [k, String(v)]))}`);
+    const { acceleration, worstError } = core.bounds(params).errorBound;
+    const largest = Math.max(...acceleration, worstError);
+    assert.ok(largest > 1e-5, `the core's bound ${largest}`);
+    assert.equal(await note(page).textContent(), `Rounding: here the plain a_min, a_max and worst error may be off by `
+      + `up to ${largest.toPrecision(2)} rad/s², as the terms of N cancel, which can change the digits shown; switch `
+      + 'on Certified for intervals that contain the exact values.');
+    assert.ok(await note(page).isVisible());
+    // The lesson's own cases round far below the digits shown: no note.
+    await page.getByRole('button', { name: 'Default example', exact: true }).click();
+    assert.ok(core.bounds(fixtures.defaults).errorBound.acceleration[1] < 1e-14);
+    assert.equal(await note(page).isVisible(), false);
     assert.deepEqual(page.problems, []);
     await page.close();
   });

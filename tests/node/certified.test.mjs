@@ -24,7 +24,7 @@ function outcome(call) {
     return call();
   } catch (error) {
     if (!(error instanceof AccelInputError)) throw error;
-    return { error: error.message };
+    return error.keys === undefined ? { error: error.message } : { error: error.message, keys: error.keys };
   }
 }
 
@@ -221,7 +221,11 @@ test('certified input errors name the parameter and the rule', () => {
   const cases = [
     [{ ...lesson, rJ: 'abc' }, 'rJ: expected a decimal number such as 0.2 or -1.5e-3, got "abc"'],
     [{ ...lesson, rJ: null }, 'rJ must be a number or a decimal string, got null'],
-    [{ ...lesson, rJ: '1' }, 'J_min = Jhat - rJ must be > 0, got 0'],
+    [{ ...lesson, rJ: '1' }, 'J_min = Jhat - rJ = 1 - 1 = 0 must be > 0'],
+    // The typed numbers give J_min = 1e-16; the double above 0.9999999999999999, 1, gives 0.
+    [{ ...lesson, rJ: '0.9999999999999999' }, 'J_min = Jhat - rJ = 1 - 0.9999999999999999 = 1e-16, but '
+      + 'certified bounds must hold for the doubles next to the typed numbers too, which give '
+      + 'J_min = Jhat - rJ = 1 - 1 = 0; J_min must be > 0'],
     [{ ...lesson, certified: 'yes' }, 'certified must be true or false, got string'],
     [{ ...lesson, certified: false, rJ: '0.2' }, 'rJ must be a number, got string'],
   ];
@@ -252,10 +256,12 @@ test('random boxes, numbers and decimals: the WebAssembly core agrees with the n
   cases.forEach((params, i) => {
     const native = JSON.parse(lines[i]);
     const result = outcome(() => core.bounds(params));
-    // The batch line's keys, in its order.
-    const keys = result.error ? ['error'] : batchKeys.filter((k) => k in result);
+    // The batch line's keys, in its order; an error's keys once the JS error carries them.
+    const keys = result.error ? Object.keys(result) : batchKeys.filter((k) => k in result);
+    if (result.error && !('keys' in result)) delete native.keys;
     // Object.is: the same double, the sign of zero included.
-    const same = (a, b) => (Array.isArray(a) ? a.every((x, k) => Object.is(x, b[k])) : Object.is(a, b));
+    const same = (a, b) => (Array.isArray(a)
+      ? a.length === b.length && a.every((x, k) => Object.is(x, b[k])) : Object.is(a, b));
     if (keys.join() !== Object.keys(native).join() || !keys.every((k) => same(result[k], native[k]))) {
       mismatches.push({ params, native: lines[i], wasm: result });
     }

@@ -13,7 +13,7 @@ const ranges = fixtures.cases.find((c) => 'jMin' in c.params).params;
 const model = { j: 1.1, b: 0.25, d: -0.1 };
 const range = { from: -2, to: 2, points: 5 };
 const position = { sJ: 0.5, sB: 0.5, sD: -0.5 };
-const expectedAcceleration = [0.5833333333333334, 1.6249999999999998];
+const expectedAcceleration = [0.5833333333333334, 1.625];
 
 function throwsWith(call, message) {
   assert.throws(call, (error) =>
@@ -56,12 +56,23 @@ test('the nested arguments name their keys too', () => {
   }
 });
 
-test('NaN and infinities are numbers, and the core says they must be finite', () => {
-  throwsWith(() => core.bounds({ ...defaults, v: NaN }), 'v must be finite, got nan');
-  throwsWith(() => core.bounds({ ...defaults, jHat: Infinity }), 'Jhat must be finite, got inf');
-  throwsWith(() => core.bounds({ ...ranges, dMin: -Infinity }), 'd_min must be finite, got -inf');
-  throwsWith(() => core.actual(defaults, { ...model, b: NaN }), 'actual B must be finite, got nan');
-  throwsWith(() => core.sweep(defaults, { ...range, from: -Infinity }), 'sweep from must be finite, got -inf');
+test('NaN and infinities are numbers, and the core refuses them', () => {
+  throwsWith(() => core.bounds({ ...defaults, v: NaN }), 'v must be a number, got nan');
+  throwsWith(() => core.bounds({ ...defaults, jHat: Infinity }), 'Jhat is beyond the largest number this lab can hold (about 1.8e308)');
+  throwsWith(() => core.bounds({ ...ranges, dMin: -Infinity }), 'd_min is beyond the largest number this lab can hold (about 1.8e308)');
+  throwsWith(() => core.actual(defaults, { ...model, b: NaN }), 'actual B must be a number, got nan');
+  throwsWith(() => core.sweep(defaults, { ...range, from: -Infinity }), 'sweep from is beyond the largest number this lab can hold (about 1.8e308)');
+});
+
+test('several broken rules: the first in the core\'s one order, as the CLI names it', () => {
+  // accel-bounds --v 1e400 --r-j -1, --d-max -1 --r-j -1 and --v abc --r-j xyz say the
+  // same, whichever order the keys come in.
+  const { v, rJ, dMax, ...rest } = defaults;
+  throwsWith(() => core.bounds({ v: Infinity, ...rest, dMax, rJ: -1 }),
+    'v is beyond the largest number this lab can hold (about 1.8e308)');
+  throwsWith(() => core.bounds({ v, ...rest, dMax: -1, rJ: -1 }), 'rJ = -1 must be >= 0');
+  throwsWith(() => core.bounds({ v: 'abc', ...rest, dMax, rJ: 'xyz' }), 'rJ must be a number, got string');
+  throwsWith(() => core.bounds({ ...defaults, rJ: 1.2 }), 'J_min = Jhat - rJ = 1 - 1.2 = -0.2 must be > 0');
 });
 
 test('an unknown key is named: typos are not ignored', () => {
@@ -122,14 +133,14 @@ test('every argument must be an object', () => {
 
 test('sweep points must be an integer within the core limit, whatever the int range', () => {
   for (const [points, text] of [[2.5, '2.5'], [NaN, 'nan'], [Infinity, 'inf'], [-Infinity, '-inf']]) {
-    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points must be an integer, got ${text}`);
+    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points = ${text} must be an integer`);
   }
   // Integers beyond a C++ int get the core's rule and the number as given.
   for (const [points, text] of [[10_000_001, '10000001'], [2 ** 31, '2147483648'], [1e10, '1e+10']]) {
-    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points must be <= 10000000, got ${text}`);
+    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points = ${text} must be <= 10000000`);
   }
   for (const [points, text] of [[1, '1'], [-(2 ** 31) - 1, '-2147483649'], [-3e9, '-3e+09']]) {
-    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points must be >= 2, got ${text}`);
+    throwsWith(() => core.sweep(defaults, { ...range, points }), `sweep points = ${text} must be >= 2`);
   }
 });
 
@@ -162,7 +173,11 @@ test('the API\'s own errors carry the keys they concern, frozen', () => {
   ];
   for (const [call, message, keys] of cases) assert.deepEqual(keysOf(call), [message, keys]);
   // The core's errors come with the core's keys, as an array too.
-  assert.equal(keysOf(() => core.bounds({ ...defaults, rJ: 1 }))[0], 'J_min = Jhat - rJ must be > 0, got 0');
+  assert.deepEqual(keysOf(() => core.bounds({ ...defaults, rJ: 1 })),
+    ['J_min = Jhat - rJ = 1 - 1 = 0 must be > 0', ['jHat', 'rJ']]);
+  assert.deepEqual(keysOf(() => core.sweep({ ...defaults, rJ: 1 }, range))[1], ['jHat', 'rJ']);
+  assert.deepEqual(keysOf(() => core.sweep(defaults, { ...range, from: 2, to: 1 })),
+    ['sweep to = 1 must be > sweep from = 2', ['to', 'from']]);
   assert.equal(new AccelInputError('m', ['rJ']).keys[0], 'rJ');
   assert.deepEqual(new AccelInputError('m').keys, []);
 });

@@ -27,7 +27,7 @@ test('a million bounds calls and ten thousand sweeps leave the memory as it was'
       sum += core.bounds(params).acceleration[1];
     } catch (error) {
       assert.ok(error instanceof AccelInputError);
-      assert.equal(error.message, `rJ must be >= 0, got ${-0.5 - i}`);
+      assert.equal(error.message, `rJ = ${-0.5 - i} must be >= 0`);
     }
   }
   for (let i = 0; i < 10_000; ++i) sum += core.sweep({ ...defaults, v: i % 7 - 3 }, range).hi[999];
@@ -36,7 +36,7 @@ test('a million bounds calls and ten thousand sweeps leave the memory as it was'
   assert.ok(before.heapBytes > 0 && Number.isInteger(before.mallocBytes) && Number.isInteger(before.valHandles));
   // The loops computed real bounds: a_max over a_des in [-1, 1] at v = 1, and at a_des = 2 over v.
   assert.ok(Number.isFinite(sum) && sum > 0);
-  assert.deepEqual(core.bounds(defaults).acceleration, [0.5833333333333334, 1.6249999999999998]);
+  assert.deepEqual(core.bounds(defaults).acceleration, [0.5833333333333334, 1.625]);
 });
 
 test('certified bounds, sweeps and outward formatting, numbers and decimals, leave the memory as it was', async () => {

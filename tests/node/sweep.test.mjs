@@ -10,13 +10,13 @@ const core = await loadCore();
 const { defaults } = fixtures;
 const model = { j: 1.1, b: 0.25, d: -0.1 };
 
-// The requests where N_min or N_max is zero: N = Jhat a + Bhat v - B v + d.
+// The requests where N_min or N_max is zero: N = Jhat a + (Bhat - B) v + d,
+// Bhat - B = -+rB for the half-widths.
 function kinks(params) {
-  const { jHat, bHat, v } = params;
-  const { damping, disturbance } = core.bounds(params).box;
-  const withB = damping.map((b) => -b * v);
-  const offsets = [Math.min(...withB) + disturbance[0], Math.max(...withB) + disturbance[1]];
-  return offsets.map((offset) => -(bHat * v + offset) / jHat);
+  const { jHat, rB, dMax, v } = params;
+  const withB = [-rB * v, rB * v];
+  const offsets = [Math.min(...withB) - dMax, Math.max(...withB) + dMax];
+  return offsets.map((offset) => -offset / jHat);
 }
 
 function assertBand(params, range, band) {
@@ -58,7 +58,7 @@ test('the kinks of the default box are at a_des = -0.3 and +0.3', () => {
   const { aDes, lo, hi } = core.sweep(defaults, { from: -2, to: 2, points: 5 });
   const requests = ['-2.000000', '-1.000000', '-0.300000', '0.000000', '0.300000', '1.000000', '2.000000'];
   assert.deepEqual([...aDes].map(sixDecimals), requests);
-  // tau = -0.1 at -0.3 gives N_max = -0.1 - 0.1 + 0.2 = 0; tau = 0.5 at +0.3, N_min = 0.5 - 0.3 - 0.2.
+  // N_max = -0.3 + 0.1 + 0.2 = 0 at -0.3 and N_min = 0.3 - 0.1 - 0.2 = 0 at +0.3.
   assert.equal(sixDecimals(hi[2]), '0.000000');
   assert.equal(sixDecimals(lo[4]), '0.000000');
 });

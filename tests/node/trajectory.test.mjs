@@ -55,9 +55,9 @@ test('arrays of numbers give what Float64Arrays give; v and aDes of the paramete
 test('a bad sample or argument is named', () => {
   throwsWith(() => core.trajectory(box, { v: [1, 2], aDes: [1] }),
     'v and a_des must have the same length, got 2 and 1');
-  throwsWith(() => core.trajectory(box, { v: [1, 1, NaN], aDes: [1, 1, 1] }), 'v[2] must be finite, got nan');
+  throwsWith(() => core.trajectory(box, { v: [1, 1, NaN], aDes: [1, 1, 1] }), 'sample 2: v must be a number, got nan');
   throwsWith(() => core.trajectory(box, { v: [1], aDes: new Float64Array([Infinity]) }),
-    'a_des[0] must be finite, got inf');
+    'sample 0: a_des is beyond the largest number this lab can hold (about 1.8e308)');
   throwsWith(() => core.trajectory(box, { v: [1, '2'], aDes: [1, 1] }),
     'samples v[1] must be a number, got string');
   throwsWith(() => core.trajectory(box, { v: new Float32Array(1), aDes: [1] }),
@@ -68,7 +68,7 @@ test('a bad sample or argument is named', () => {
   throwsWith(() => core.trajectory(box, { v: [1], aDes: [1], t: [0] }), 'unknown samples key t');
   throwsWith(() => core.trajectory(box, null), 'samples must be an object, got null');
   throwsWith(() => core.trajectory({ ...box, rJ: 1 }, { v: [1], aDes: [1] }),
-    'J_min = Jhat - rJ must be > 0, got 0');
+    'J_min = Jhat - rJ = 1 - 1 = 0 must be > 0');
 });
 
 test('a thousand trajectories and their errors leave the memory as it was', () => {

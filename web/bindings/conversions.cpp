@@ -60,6 +60,15 @@ val ends_object(const CertifiedBounds& bounds) {
   return ends;
 }
 
+// How far each plain end may be from the exact one (bounds.hpp, Accuracy).
+val error_bound_object(const Accuracy& accuracy) {
+  val out = val::object();
+  out.set("numerator", pair({accuracy.numerator.at_min, accuracy.numerator.at_max}));
+  out.set("acceleration", pair({accuracy.acceleration.at_min, accuracy.acceleration.at_max}));
+  if (accuracy.worst_error) out.set("worstError", *accuracy.worst_error);
+  return out;
+}
+
 template <typename Bounds, typename Box>
 val bounds_object_of(const Bounds& bounds, const Box& box) {
   val candidates = val::array();
@@ -82,6 +91,9 @@ val bounds_object_of(const Bounds& bounds, const Box& box) {
   if constexpr (std::is_same_v<Bounds, CertifiedBounds>) out.set("tightest", bounds.tightest);
   out.set("box", box_object(box));
   if constexpr (std::is_same_v<Bounds, CertifiedBounds>) out.set("ends", ends_object(bounds));
+  if constexpr (std::is_same_v<Bounds, AccelerationBounds>) {
+    out.set("errorBound", error_bound_object(bounds.accuracy));
+  }
   return out;
 }
 

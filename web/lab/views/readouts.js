@@ -5,7 +5,7 @@
 // torque and the candidates too): where a value's enclosure fixes its six
 // digits they show once, with a certified mark that gives the enclosure on
 // hover and focus; otherwise the enclosure itself, rounded outward. A note
-// says what that means. A hidden group (data-shows names its part,
+// says what that means, and in plain mode where rounding could show. A hidden group (data-shows names its part,
 // hidden-parts.js) is emptied and hidden, not filled.
 import { QUANTITIES, UNIT_TEXT } from '../state/quantities.js';
 import { quantityText, rangeText, valueText, withUnit } from './format.js';
@@ -36,8 +36,19 @@ const BEYOND_NOTE = 'Where the band meets the top or bottom of the plot, its exa
   + '(about 1.8e308), so its certified end is infinite.';
 const reachesInfinity = (sweep) => Boolean(sweep) && [sweep.lo, sweep.hi].some((ends) => ends.some((x) => !Number.isFinite(x)));
 
-function certifiedNote({ certified, bounds, sweep, asTyped = [] }) {
-  if (!certified) return '';
+// Plain, the core bounds each end's rounding error (bounds.errorBound); where
+// that could change the sixth decimal shown, the terms cancel and it says so.
+const SHOWN_DIGIT = 5e-7;
+function roundingNote({ errorBound }) {
+  const largest = Math.max(...errorBound.acceleration, errorBound.worstError ?? 0);
+  if (!(largest >= SHOWN_DIGIT)) return '';
+  return `Rounding: here the plain a_min, a_max and worst error may be off by up to ${largest.toPrecision(2)} `
+    + 'rad/s², as the terms of N cancel, which can change the digits shown; switch on Certified for intervals '
+    + 'that contain the exact values.';
+}
+
+function readoutNote({ certified, bounds, sweep, asTyped = [] }) {
+  if (!certified) return bounds ? roundingNote(bounds) : '';
   return [CERTIFIED_NOTE, bounds && !bounds.tightest ? WIDER_NOTE : '', reachesInfinity(sweep) ? BEYOND_NOTE : '',
     asTypedNote(asTyped)].filter(Boolean).join(' ');
 }
@@ -171,7 +182,7 @@ export function createReadouts(root) {
       for (const group of groups) group.hidden = !shown[group.dataset.shows];
       allHidden.hidden = groups.some((group) => !group.hidden);
       root.classList.toggle('is-certified', result.certified);
-      showNote(note, shown.readouts ? certifiedNote(result) : '');
+      showNote(note, shown.readouts ? readoutNote(result) : '');
       if (bounds && shown.readouts) renderBounds(bounds, result);
       if (bounds && shown.candidates) renderCandidates(bounds, result);
       if (model && shown.selected) renderSelected(result);
