@@ -16,14 +16,16 @@ import { roundsToZero } from './typed-numbers.js';
 const SWEEP_RANGE_KEYS = { from: 'aFrom', to: 'aTo' };
 const MODEL_KEYS = { j: 'actualJ', b: 'actualB', d: 'actualD' };
 
-// The core's own rules (the box, the command, the position) do not carry
-// their keys yet; until they do, their keys are the controls whose symbols
-// their message names ("J_min = Jhat - rJ must be > 0, got 0").
+// The core's own rules (the box, the command, the position, the actual
+// model) do not carry their keys yet; until they do, their keys are the
+// controls whose symbols their message names ("J_min = Jhat - rJ must be >
+// 0, got 0", "actual J must be > 0, got 0").
 const SYMBOL_KEYS = {
   Jhat: 'jHat', Bhat: 'bHat', rJ: 'rJ', rB: 'rB', D: 'dMax', v: 'v', a_des: 'aDes',
   sJ: 'sJ', sB: 'sB', sD: 'sD', 'sweep from': 'aFrom', 'sweep to': 'aTo',
+  'actual J': 'actualJ', 'actual B': 'actualB', 'actual d': 'actualD',
 };
-const SYMBOL_PATTERN = /sweep from|sweep to|[A-Za-z_]+/g;
+const SYMBOL_PATTERN = /sweep from|sweep to|actual [JBd]\b|[A-Za-z_]+/g;
 
 function keysNamedIn(message) {
   const keys = (message.match(SYMBOL_PATTERN) ?? []).map((word) => SYMBOL_KEYS[word]).filter(Boolean);
@@ -31,16 +33,17 @@ function keysNamedIn(message) {
 }
 
 // Runs one core call; a rejected input becomes an entry in errors, anything
-// else is a bug and propagates.
-// A rule about the model as a whole names no key; it concerns the
-// components given explicitly (orKeys), the only ones that can break it.
+// else is a bug and propagates. A rule about the model as a whole (its
+// acceleration out of range) names no key; it concerns the components given
+// explicitly (orKeys), the only ones that can break it.
 function attempt(errors, call, keyNames = {}, orKeys = []) {
   try {
     return call();
   } catch (error) {
     if (!(error instanceof AccelInputError)) throw error;
+    const named = keysNamedIn(error.message);
     const keys = error.keys.length > 0 ? error.keys.map((key) => keyNames[key] ?? key)
-      : orKeys.length > 0 ? orKeys : keysNamedIn(error.message);
+      : named.length > 0 ? named : orKeys;
     errors.push({ message: error.message, keys });
     return undefined;
   }
