@@ -227,6 +227,16 @@ TEST(Sweep, AKinkOffTheGridIsAddedAtItsPlace) {
             (std::vector<double>{-1.3, -0.8, -0.3, 0.2, 0.3, 0.7, 1.2, 1.7, 2.2, 2.7}));
 }
 
+TEST(Sweep, EndpointsWrittenWithManyDigitsStillGiveAnOrderedGrid) {
+  // Found by the fuzzer: 1.2345678901234568e20 prints as 123456789012345680000,
+  // 21 digits, more than an int64 holds; the grid falls back to the step.
+  const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
+  const auto band = sweep_band(f, 1.0, {-1.2345678901234568e20, 1.2345678901234568e20, 3});
+  ASSERT_TRUE(band.ok()) << band.error();
+  EXPECT_EQ(band.value().a_des, (std::vector<double>{-1.2345678901234568e20, -0.30000000000000004,
+                                                     0.0, 0.3, 1.2345678901234568e20}));
+}
+
 TEST(Sweep, StaysOrderedWhenTheStepRoundsUp) {
   // Found by the fuzzer: among subnormals the rounded step overshoots, and the
   // grid must still end at "to" and increase.
