@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "accel/number_text.hpp"
+#include "decimal.hpp"
 #include "expansion.hpp"
 #include "messages.hpp"
 #include "request_grid.hpp"
@@ -182,17 +183,37 @@ double crossing_slack(const ModelFamily& family, double velocity) {
   return 8 * std::numeric_limits<double>::epsilon() * terms / family.j_hat;
 }
 
+// Of a computed kink and its two neighbouring doubles, the one with the
+// fewest significant digits: all three lie within crossing_slack of the exact
+// crossing, and the band is evaluated at whichever is chosen, so the choice
+// only decides what a reader sees. The default box's kink, the exact sum of
+// the doubles 0.1 and 0.2, lies halfway between 0.3 and 0.30000000000000004;
+// rounding alone gives the even one, this gives 0.3.
+double readable_neighbour(double kink) {
+  if (!std::isfinite(kink)) return kink;
+  double best = kink;
+  std::size_t best_digits = decimal::shortest(kink).digits.size();
+  for (const double next : {std::nextafter(kink, -HUGE_VAL), std::nextafter(kink, HUGE_VAL)}) {
+    if (!std::isfinite(next)) continue;
+    const std::size_t digits = decimal::shortest(next).digits.size();
+    if (digits < best_digits) {
+      best = next;
+      best_digits = digits;
+    }
+  }
+  return best;
+}
+
 // The request a = -(W v + d)/Jhat where an end of N = Jhat a + W v + d is
 // zero, with W v + d summed without rounding error (error-free
 // transformations, expansion.hpp) so that one rounding remains before the
-// division: the kink of the default box is 0.3, the double nearest
-// 0.1 + 0.2, not the rounded sum 0.30000000000000004.
+// division, then read as readable_neighbour says.
 double zero_crossing(const ModelFamily& family, double w, double velocity, double d) {
   const double product = w * velocity;
   if (!exact::within_window(w, velocity, product)) return -(product + d) / family.j_hat;
   const auto [p, p_error] = exact::two_product(w, velocity);
   const auto [sum, sum_error] = exact::two_sum(p, d);
-  return -(sum + (sum_error + p_error)) / family.j_hat;
+  return readable_neighbour(-(sum + (sum_error + p_error)) / family.j_hat);
 }
 
 // The evenly spaced requests (request_grid.hpp) and the kinks between them,

@@ -295,12 +295,22 @@ TEST(Sweep, EachRequestIsTheDoubleNearestToItsDecimal) {
 TEST(Sweep, AKinkOffTheGridIsAddedAtItsPlace) {
   // Steps of 0.5 from -1.3: -0.3 is a grid point, the kink near 0.3 is not.
   // N_min = a - 0.1 - 0.2 is zero at the exact 0.1 + 0.2 of the doubles, which
-  // lies halfway between 0.3 and 0.30000000000000004 and rounds to the even one.
+  // lies halfway between 0.3 and 0.30000000000000004: the kink is the shorter.
   const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
   const auto band = sweep_band(f, 1.0, {-1.3, 2.7, 9});
   ASSERT_TRUE(band.ok()) << band.error();
   EXPECT_EQ(band.value().a_des,
-            (std::vector<double>{-1.3, -0.8, -0.3, 0.2, 0.1 + 0.2, 0.7, 1.2, 1.7, 2.2, 2.7}));
+            (std::vector<double>{-1.3, -0.8, -0.3, 0.2, 0.3, 0.7, 1.2, 1.7, 2.2, 2.7}));
+}
+
+TEST(Sweep, EndpointsWrittenWithManyDigitsStillGiveAnOrderedGrid) {
+  // Found by the fuzzer: 1.2345678901234568e20 prints as 123456789012345680000,
+  // 21 digits, more than an int64 holds; the grid falls back to the step.
+  const ModelFamily f = family_from_half_widths({1, 0.2, 0.2, 0.1, 0.2}).value();
+  const auto band = sweep_band(f, 1.0, {-1.2345678901234568e20, 1.2345678901234568e20, 3});
+  ASSERT_TRUE(band.ok()) << band.error();
+  EXPECT_EQ(band.value().a_des,
+            (std::vector<double>{-1.2345678901234568e20, -0.3, 0.0, 0.3, 1.2345678901234568e20}));
 }
 
 TEST(Sweep, StaysOrderedWhenTheStepRoundsUp) {

@@ -17,9 +17,9 @@ const SWEEP_RANGE_KEYS = { from: 'aFrom', to: 'aTo' };
 const MODEL_KEYS = { j: 'actualJ', b: 'actualB', d: 'actualD' };
 
 // Runs one core call; a rejected input becomes an entry in errors, anything
-// else is a bug and propagates.
-// A rule about the model as a whole names no key; it concerns the
-// components given explicitly (orKeys), the only ones that can break it.
+// else is a bug and propagates. A rule about the model as a whole (its
+// acceleration out of range) names no key; it concerns the components given
+// explicitly (orKeys), the only ones that can break it.
 function attempt(errors, call, keyNames = {}, orKeys = []) {
   try {
     return call();
