@@ -234,7 +234,8 @@ std::string human_report(const IntervalParameterSet& inputs, const CertifiedBoun
   out += acceleration_line(outward(bounds.acceleration));
   if (bounds.worst_error) {
     out += "Worst absolute error: at most ";
-    out += format_up(*bounds.worst_error, 6, notation_for({*bounds.worst_error, *bounds.worst_error}));
+    out +=
+        format_up(*bounds.worst_error, 6, notation_for({*bounds.worst_error, *bounds.worst_error}));
     out += " rad/s²\n";
   }
   out += bounds.tightest
