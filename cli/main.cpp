@@ -112,7 +112,7 @@ struct Options {
 bool json_errors = false;
 
 int usage_error(const InputError& error) {
-  std::fprintf(stderr, "accel-bounds: %s\n(see accel-bounds --help)\n", error.message.c_str());
+  std::fprintf(stderr, "accel-bounds: %s\n(see accel-bounds --help)\n", error.text().c_str());
   if (json_errors) std::printf("%s\n", cli::error_line(error).c_str());
   return 2;
 }
@@ -263,7 +263,7 @@ int run_trajectory(const Options& options) {
   if (in != stdin) std::fclose(in);
   if (outcome.ok()) return written(outcome.value());
   InputError error = outcome.input_error();
-  error.message = (path == "-" ? "stdin" : path) + ": " + error.message;
+  error.marked = (path == "-" ? "stdin" : path) + ": " + error.marked;
   return usage_error(error);
 }
 

@@ -260,7 +260,7 @@ std::string batch_line(const CertifiedBounds& bounds) { return summary_line(boun
 
 std::string error_line(const InputError& error) {
   JsonWriter json;
-  json.begin_object().key("error").text(error.message);
+  json.begin_object().key("error").text(error.text());
   json.key("keys").begin_array();
   for (const std::string& key : error.keys) json.text(key);
   json.end_array().end_object();

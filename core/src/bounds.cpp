@@ -244,7 +244,8 @@ std::vector<double> band_requests(const ModelFamily& family, double velocity,
 
 // A band's request as the sweep's: from and to take the place of aDes.
 InputError at_band_request(double a_des, const InputError& error) {
-  InputError out{"the band at a_des = " + shortest_text(a_des) + ": " + error.message, {}};
+  InputError out{
+      "the band at a_des = " + messages::number(shortest_text(a_des)) + ": " + error.marked, {}};
   for (const std::string& key : error.keys) {
     if (key != "aDes") out.keys.push_back(key);
   }
@@ -332,8 +333,7 @@ Result<ModelFamily> family(const Inputs& in) {
     // fails at a certified corner fails for the numbers as typed too.
     const auto ordered = [&](Field hi, Field lo, const char* lo_key) -> std::optional<InputError> {
       if (*(p.*hi) >= *(p.*lo)) return std::nullopt;
-      const Quantity lower = q.input(lo);
-      return must(q.input(hi), ">= " + lower.symbol + " = " + lower.value, {lo_key});
+      return must(q.input(hi), ">= " + messages::with_value(q.input(lo)), {lo_key});
     };
     if (auto e = ordered(&P::j_max, &P::j_min, "jMin")) return *e;
     if (auto e = ordered(&P::b_max, &P::b_min, "bMin")) return *e;
@@ -521,7 +521,8 @@ Result<JointModel> model_at(const ModelFamily& family, const BoxPosition& positi
   for (const auto& [symbol, s] : {std::pair{"sJ", position.inertia},
                                   {"sB", position.damping},
                                   {"sD", position.disturbance}}) {
-    if (!(s >= -1 && s <= 1)) return must(messages::value(symbol, symbol, s), "in [-1, 1]");
+    if (!(s >= -1 && s <= 1))
+      return must(messages::value(symbol, symbol, s), "in [" + messages::number("-1") + ", 1]");
   }
   return JointModel{at_position(family.inertia, position.inertia),
                     at_position(family.damping, position.damping),
@@ -536,7 +537,7 @@ std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
   if (!finite(velocity)) return not_finite(messages::value("v", "v", velocity), velocity);
   if (!finite(range.from)) return not_finite(from(), range.from);
   if (!finite(range.to)) return not_finite(to(), range.to);
-  if (!(range.from < range.to)) return must(to(), "> sweep from = " + from().value, {"from"});
+  if (!(range.from < range.to)) return must(to(), "> " + messages::with_value(from()), {"from"});
   if (!finite(range.to - range.from)) {
     return beyond(combined("", {{Join::first, to()}, {Join::minus, from()}}));
   }

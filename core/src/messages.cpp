@@ -26,15 +26,73 @@ std::string statement(const Quantity& q) {
   return text;
 }
 
-std::string with_value(const Quantity& q) {
-  std::string text = statement(q);
-  if (!q.value.empty()) text.append(" = ").append(q.value);
-  return text;
+constexpr char kMarkStart = '\x01';
+constexpr char kMarkEnd = '\x02';
+
+// The one table of the two notations: a marked symbol not in it reads the
+// same in both (J_min, a_des, D, v).
+constexpr std::array<std::pair<std::string_view, std::string_view>, 10> kLessonSymbols{{
+    {"Jhat", "Ĵ"},
+    {"Bhat", "B̂"},
+    {"rJ", "r_J"},
+    {"rB", "r_B"},
+    {"tau", "τ"},
+    {"sJ", "s_J"},
+    {"sB", "s_B"},
+    {"sD", "s_D"},
+    {"-", "−"},
+    {"*", "·"},
+}};
+
+std::string_view spelled(std::string_view symbol, Symbols symbols) {
+  if (symbols == Symbols::lesson) {
+    for (const auto& [ascii, lesson] : kLessonSymbols) {
+      if (ascii == symbol) return lesson;
+    }
+  }
+  return symbol;
 }
 
 const decimal::Decimal kLargest = decimal::exact(std::numeric_limits<double>::max());
 
 }  // namespace
+
+std::string spelled_out(std::string_view marked, Symbols symbols) {
+  std::string out;
+  out.reserve(marked.size());
+  for (std::size_t at = 0; at < marked.size();) {
+    const std::size_t start = marked.find(kMarkStart, at);
+    const std::size_t end = marked.find(kMarkEnd, start);
+    if (start == std::string::npos || end == std::string::npos) {
+      out.append(marked, at);
+      break;
+    }
+    out.append(marked, at, start - at);
+    out.append(spelled(marked.substr(start + 1, end - start - 1), symbols));
+    at = end + 1;
+  }
+  return out;
+}
+
+std::string mark(std::string_view symbol) {
+  std::string out;
+  out.reserve(symbol.size() + 2);
+  out += kMarkStart;
+  out += symbol;
+  out += kMarkEnd;
+  return out;
+}
+
+std::string number(std::string_view text) {
+  if (!text.starts_with('-')) return std::string(text);
+  return mark("-").append(text.substr(1));
+}
+
+std::string with_value(const Quantity& q) {
+  std::string text = statement(q);
+  if (!q.value.empty()) text.append(" = ").append(number(q.value));
+  return text;
+}
 
 std::string symbol_of(std::string_view key, bool ranges) {
   static constexpr std::array<std::pair<std::string_view, std::string_view>, 13> kSymbols{{
@@ -78,18 +136,19 @@ Quantity Inputs::input(std::optional<double> ParameterSet::*field) const {
 }
 
 Quantity value(std::string symbol, std::string key, double x) {
-  Quantity q{symbol, symbol, "", std::nullopt, shortest_text(x), {std::move(key)}, false};
+  const std::string marked = symbol.empty() ? "" : mark(symbol);
+  Quantity q{marked, marked, "", std::nullopt, shortest_text(x), {std::move(key)}, false};
   if (std::isfinite(x)) q.exact = decimal::shortest(x);
   return q;
 }
 
 Quantity combined(std::string symbol, const std::vector<Part>& parts) {
-  Quantity out{std::move(symbol), "", "", decimal::Decimal{}, "", {}, false};
+  Quantity out{symbol.empty() ? "" : mark(symbol), "", "", decimal::Decimal{}, "", {}, false};
   const bool product = std::any_of(parts.begin(), parts.end(), [](const Part& part) {
     return part.join == Join::times || part.join == Join::divided_by;
   });
   for (const auto& [join, q] : parts) {
-    const char* sign = "";
+    std::string sign;
     switch (join) {
       case Join::first:
         break;
@@ -97,10 +156,10 @@ Quantity combined(std::string symbol, const std::vector<Part>& parts) {
         sign = " + ";
         break;
       case Join::minus:
-        sign = " - ";
+        sign = " " + mark("-") + " ";
         break;
       case Join::times:
-        sign = "*";
+        sign = mark("*");
         break;
       case Join::divided_by:
         sign = "/";
@@ -110,7 +169,13 @@ Quantity combined(std::string symbol, const std::vector<Part>& parts) {
     const bool bracket_symbol = product && q.symbol.find(' ') != std::string::npos;
     const bool bracket_value = join != Join::first && q.value.starts_with('-');
     out.formula.append(sign).append(bracket_symbol ? "(" + q.symbol + ")" : q.symbol);
-    out.operands.append(sign).append(bracket_value ? "(" + q.value + ")" : q.value);
+    const std::string value = number(q.value);
+    out.operands.append(sign);
+    if (bracket_value) {
+      out.operands.append("(").append(value).append(")");
+    } else {
+      out.operands.append(value);
+    }
     add_keys(out.keys, q.keys);
     out.typed = out.typed || q.typed;
     if (!out.exact || !q.exact || join == Join::divided_by) {
@@ -133,7 +198,7 @@ Quantity absolute(const Quantity& q) {
   Quantity out = q;
   out.symbol = "|" + q.symbol + "|";
   out.formula = "|" + q.formula + "|";
-  out.operands = "|" + (q.operands.empty() ? q.value : q.operands) + "|";
+  out.operands = "|" + (q.operands.empty() ? number(q.value) : q.operands) + "|";
   if (out.exact) {
     out.exact->negative = false;
     out.value = decimal::text(*out.exact);
@@ -144,7 +209,7 @@ Quantity absolute(const Quantity& q) {
 }
 
 Quantity named(std::string symbol, Quantity q) {
-  q.symbol = std::move(symbol);
+  q.symbol = mark(symbol);
   return q;
 }
 
@@ -190,3 +255,11 @@ const Rule kWithinRange{"", [](const decimal::Decimal& x) {
                         }};
 
 }  // namespace accel::messages
+
+namespace accel {
+
+std::string InputError::text(Symbols symbols) const {
+  return messages::spelled_out(marked, symbols);
+}
+
+}  // namespace accel

@@ -66,6 +66,16 @@ class Inputs {
 // half-widths, d_max for ranges).
 std::string symbol_of(std::string_view key, bool ranges);
 
+// A marked message (InputError::marked) in one notation.
+std::string spelled_out(std::string_view marked, Symbols symbols);
+// A symbol or an operator marked for InputError::text, which spells it from
+// the table of messages.cpp ("Jhat" as Ĵ in the lesson's notation).
+std::string mark(std::string_view symbol);
+// A number's text with its sign marked (-0.2 as −0.2 in the lesson's notation).
+std::string number(std::string_view text);
+// "symbol = formula = operands = value", leaving out what repeats.
+std::string with_value(const Quantity& q);
+
 // A value with no typed text, e.g. of the selected model ("actual J", key j).
 Quantity value(std::string symbol, std::string key, double x);
 

@@ -28,7 +28,7 @@ InputError sample_error(const ModelFamily& family, double velocity, double a_des
   const auto command = nominal_command(family, velocity, a_des);
   const InputError error = command.ok() ? acceleration_bounds(family, command.value()).input_error()
                                         : command.input_error();
-  return {"sample " + std::to_string(index) + ": " + error.message, error.keys};
+  return {"sample " + std::to_string(index) + ": " + error.marked, error.keys};
 }
 
 }  // namespace

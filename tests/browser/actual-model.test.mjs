@@ -84,12 +84,17 @@ test('inside the box, every range named that a model leaves, and a model partly 
 });
 
 test('J <= 0 is the core\'s message beside the J box; the band stays, without the model\'s line', async () => {
-  for (const [query, message] of [['?actualJ=0', 'actual J must be > 0, got 0'], ['?actualJ=-1&actualB=0.2', 'actual J must be > 0, got -1'],
-    ['?actualB=-0.5', 'actual B must be >= 0, got -0.5']]) {
+  // Placed by the core's keys: with B given too, the message names only J.
+  for (const [query, message] of [['?actualJ=0', 'actual J = 0 must be > 0'], ['?actualJ=-1&actualB=0.2', 'actual J = −1 must be > 0'],
+    ['?actualB=-0.5', 'actual B = −0.5 must be >= 0']]) {
     const page = await openLab(lab, query);
     const key = query.slice(1).split('=')[0];
     assert.equal(await page.textContent(`#lab-${key}-message`), message, query);
     assert.equal(await page.getAttribute(`#lab-${key}-box`, 'aria-invalid'), 'true');
+    if (query.includes('&actualB')) {
+      assert.equal(await page.textContent('#lab-actualB-message'), '');
+      assert.equal(await page.getAttribute('#lab-actualB-box', 'aria-invalid'), 'false');
+    }
     assert.equal(await page.textContent('[data-part="global-error"]'), '');
     const sets = await datasets(page);
     const band = core.sweep(defaults, { from: -2, to: 2, points: 201 });

@@ -1,5 +1,5 @@
-// Bad input: a value that breaks a rule shows the core's message beside its
-// control, the plot shows no band (never a stale one), and the lab recovers
+// Bad input: a value that breaks a rule shows the core's message, in the
+// lesson's notation, beside its control, the plot shows no band (never a stale one), and the lab recovers
 // when the value is fixed. A bad link opens the defaults with a note.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
@@ -7,7 +7,7 @@ import { EVERY_ENGINE, PORTABLE, datasets, exactBounds, fixtures, openLab, reado
 
 const defaults = fixtures.defaults;
 const messageOf = (params) => fixtures.errors.find((e) => Object.entries(params)
-  .every(([key, value]) => e.params[key] === value) && Object.keys(e.params).length === 7)?.message;
+  .every(([key, value]) => e.params[key] === value) && Object.keys(e.params).length === 7)?.lessonMessage;
 
 // What a student sees of one control and of the plot.
 async function look(page, key) {
@@ -51,7 +51,7 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
   const page = await openLab(lab);
   const slider = page.locator('#lab-rJ-slider');
   await slider.fill('1.2');
-  assert.equal(await page.textContent('#lab-rJ-message'), 'J_min = Jhat - rJ = 1 - 1.2 = -0.2 must be > 0');
+  assert.equal(await page.textContent('#lab-rJ-message'), 'J_min = Ĵ − r_J = 1 − 1.2 = −0.2 must be > 0');
   assert.equal((await datasets(page)).a_max.length, 0);
   await slider.fill('0.2');
   assert.equal(await page.textContent('#lab-rJ-message'), '');
@@ -63,7 +63,7 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
 test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-jHat-box', '0.2');
-  assert.equal(await page.textContent('#lab-jHat-message'), 'J_min = Jhat - rJ = 0.2 - 0.2 = 0 must be > 0');
+  assert.equal(await page.textContent('#lab-jHat-message'), 'J_min = Ĵ − r_J = 0.2 − 0.2 = 0 must be > 0');
   assert.equal(await page.textContent('#lab-rJ-message'), '');
   assert.equal(await page.getAttribute('#lab-rJ-box', 'aria-invalid'), 'true');
   assert.deepEqual(page.problems, []);
@@ -87,7 +87,7 @@ test('an empty sweep range keeps the readouts but draws no band', PORTABLE, asyn
   await page.fill('#lab-aFrom-box', '1');
   await page.fill('#lab-aTo-box', '1');
   const messages = await page.$$eval('.sweep .control-message', (elements) => elements.map((e) => e.textContent).join(''));
-  assert.equal(messages, fixtures.sweepErrors.find((e) => e.sweep.from === 1).message);
+  assert.equal(messages, fixtures.sweepErrors.find((e) => e.sweep.from === 1).lessonMessage);
   assert.equal((await datasets(page)).a_max.length, 0);
   assert.equal((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);
   await page.fill('#lab-aTo-box', '2');
@@ -99,7 +99,7 @@ test('an empty sweep range keeps the readouts but draws no band', PORTABLE, asyn
 test('a position outside [-1, 1] drops the selected model but keeps the band', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-sJ-box', '2');
-  assert.equal(await page.textContent('#lab-sJ-message'), fixtures.positionErrors[0].message);
+  assert.equal(await page.textContent('#lab-sJ-message'), fixtures.positionErrors[0].lessonMessage);
   const sets = await datasets(page);
   assert.ok(sets.a_max.length > 200);
   assert.equal(sets['selected a'].length, 0);

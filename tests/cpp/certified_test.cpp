@@ -550,7 +550,7 @@ TEST(CertifiedIntervals, MessagesShowTheTypedDecimalsAndTheExactValueTheyGive) {
   ASSERT_FALSE(p.set_decimal("rJ", "0.2").has_value());
   const auto beyond = p.set_decimal("aDes", "-1e400");
   ASSERT_TRUE(beyond.has_value());
-  EXPECT_EQ(beyond->message,
+  EXPECT_EQ(beyond->text(),
             "aDes = -1e400 is beyond the largest number this lab can hold (about 1.8e308)");
   EXPECT_EQ(beyond->keys, std::vector<std::string>{"aDes"});
 }

@@ -107,11 +107,13 @@ TEST(SeedCases, ThePresetsGiveTheLessonsRanges) {
   }
 }
 
-// The message and the keys of the parameters it concerns, as the fixture has them.
+// The message in both notations and the keys of the parameters it concerns,
+// as the fixture has them.
 template <class T>
 void expect_error(const Result<T>& result, const nlohmann::json& entry) {
   ASSERT_FALSE(result.ok()) << entry["message"];
   EXPECT_EQ(result.error(), entry["message"].get<std::string>());
+  EXPECT_EQ(result.input_error().text(Symbols::lesson), entry["lessonMessage"].get<std::string>());
   EXPECT_EQ(result.input_error().keys, entry["keys"].get<std::vector<std::string>>())
       << entry["message"];
 }
@@ -191,6 +193,26 @@ TEST(Validation, MessagesShowTheTypedNumbersAndTheValueTheyGive) {
   expect_error(resolve_case(p),
                "B_min = Bhat - rB = 0.1 - 0.30000000000000004 = -0.20000000000000004 must be >= 0",
                {"bHat", "rB"});
+}
+
+TEST(Validation, OneErrorReadsInBothNotations) {
+  // The CLI and the JS API spell the symbols in ASCII, the page as the lesson
+  // does; both come from the one marked message.
+  ParameterSet p = parameters_from(seed_fixture()["defaults"]);
+  p.r_j = 1.2;
+  const InputError j_min = resolve_case(p).input_error();
+  EXPECT_EQ(j_min.text(Symbols::lesson), "J_min = Ĵ − r_J = 1 − 1.2 = −0.2 must be > 0");
+  EXPECT_EQ(j_min.text(), "J_min = Jhat - rJ = 1 - 1.2 = -0.2 must be > 0");
+  p.r_j = 0.2;
+  p.j_hat = 1e308;
+  p.a_des = 10;
+  const InputError torque = resolve_case(p).input_error();
+  EXPECT_EQ(torque.text(Symbols::lesson),
+            "Ĵ·a_des = 1e+308·10 is beyond the largest number this lab can hold (about 1.8e308)");
+  EXPECT_EQ(torque.keys, (std::vector<std::string>{"jHat", "aDes"}));
+  // A message with nothing to spell reads the same in both.
+  p.velocity = std::nullopt;
+  EXPECT_EQ(resolve_case(p).input_error().text(Symbols::lesson), "missing parameter v");
 }
 
 TEST(Validation, BrokenRulesAreNamedInOneOrder) {

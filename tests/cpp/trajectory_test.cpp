@@ -103,7 +103,7 @@ InputError error_of(const std::vector<double>& v, const std::vector<double>& a_d
 
 void expect_error(const InputError& error, const std::string& message,
                   const std::vector<std::string>& keys) {
-  EXPECT_EQ(error.message, message);
+  EXPECT_EQ(error.text(), message);
   EXPECT_EQ(error.keys, keys) << message;
 }
 

@@ -182,6 +182,28 @@ test('the API\'s own errors carry the keys they concern, frozen', () => {
   assert.deepEqual(new AccelInputError('m').keys, []);
 });
 
+test('the core\'s message in the lesson\'s notation too, from the same error', () => {
+  const lessonOf = (call) => {
+    try {
+      call();
+    } catch (error) {
+      return [error.message, error.lessonMessage, error.keys];
+    }
+    return assert.fail('no error');
+  };
+  assert.deepEqual(lessonOf(() => core.bounds({ ...defaults, rJ: 1.2 })), ['J_min = Jhat - rJ = 1 - 1.2 = -0.2 must be > 0',
+    'J_min = Ĵ − r_J = 1 − 1.2 = −0.2 must be > 0', ['jHat', 'rJ']]);
+  const beyond = ' is beyond the largest number this lab can hold (about 1.8e308)';
+  assert.deepEqual(lessonOf(() => core.bounds({ ...defaults, jHat: 1e308, aDes: 10 })),
+    [`Jhat*a_des = 1e+308*10${beyond}`, `Ĵ·a_des = 1e+308·10${beyond}`, ['jHat', 'aDes']]);
+  assert.deepEqual(lessonOf(() => core.actual(defaults, { ...model, j: -1 })),
+    ['actual J = -1 must be > 0', 'actual J = −1 must be > 0', ['j']]);
+  assert.deepEqual(lessonOf(() => core.sweep(defaults, { ...range, from: 2, to: -1 })),
+    ['sweep to = -1 must be > sweep from = 2', 'sweep to = −1 must be > sweep from = 2', ['to', 'from']]);
+  // The API's own messages name keys, which read the same in both.
+  assert.deepEqual(lessonOf(() => core.bounds({ ...defaults, rj: 1 })), ['unknown parameter rj', 'unknown parameter rj', ['rj']]);
+});
+
 test('the module stays usable after every kind of error', () => {
   assert.throws(() => core.bounds({ ...defaults, jHat: 'x' }), AccelInputError);
   assert.throws(() => core.sweep(defaults, { ...range, points: 10_000_001 }), AccelInputError);

@@ -48,11 +48,12 @@ function expectedBox(params) {
   };
 }
 
-function assertThrowsInput(call, message) {
+// The fixture's entry: its message, the same in the lesson's notation, its keys.
+function assertThrowsInput(call, { message, lessonMessage, keys }) {
   assert.throws(call, (error) => {
     assert.ok(error instanceof AccelInputError);
     assert.equal(error.name, 'AccelInputError');
-    assert.equal(error.message, message);
+    assert.deepEqual([error.message, error.lessonMessage, error.keys], [message, lessonMessage, keys]);
     return true;
   });
 }
@@ -103,17 +104,13 @@ for (const preset of fixtures.presets) {
   });
 }
 
-test('error messages are the core messages', () => {
-  for (const { params, message } of fixtures.errors) assertThrowsInput(() => core.bounds(params), message);
-  for (const { sweep, message } of fixtures.sweepErrors) {
-    assertThrowsInput(() => core.sweep(defaults, sweep), message);
-  }
-  for (const { position, message } of fixtures.positionErrors) {
-    assertThrowsInput(() => core.selectedModel(defaults, position), message);
-  }
-  for (const { model, message } of fixtures.modelErrors) {
-    assertThrowsInput(() => core.actual(defaults, model), message);
-    assertThrowsInput(() => core.sweep(defaults, { from: -2, to: 2, points: 5, model }), message);
+test('error messages are the core messages, in both notations, with their keys', () => {
+  for (const entry of fixtures.errors) assertThrowsInput(() => core.bounds(entry.params), entry);
+  for (const entry of fixtures.sweepErrors) assertThrowsInput(() => core.sweep(defaults, entry.sweep), entry);
+  for (const entry of fixtures.positionErrors) assertThrowsInput(() => core.selectedModel(defaults, entry.position), entry);
+  for (const entry of fixtures.modelErrors) {
+    assertThrowsInput(() => core.actual(defaults, entry.model), entry);
+    assertThrowsInput(() => core.sweep(defaults, { from: -2, to: 2, points: 5, model: entry.model }), entry);
   }
 });
 

@@ -12,9 +12,11 @@ export { AccelInputError, LIMITS };
 const wasmFile = 'accel_core.wasm';
 const optionNames = ['wasmBinary', 'wasmUrl'];
 
-// The binding returns its result, or { inputError, keys } for a broken rule.
+// The binding returns its result, or { inputError, keys, lessonMessage } for a broken rule.
 function unwrap(result) {
-  if (result.inputError !== undefined) throw new AccelInputError(result.inputError, result.keys);
+  if (result.inputError !== undefined) {
+    throw new AccelInputError(result.inputError, result.keys, result.lessonMessage);
+  }
   return result;
 }
 

@@ -146,7 +146,8 @@ std::vector<double> doubles_of(const val& array) {
 
 val failure(const InputError& error) {
   val out = val::object();
-  out.set("inputError", error.message);
+  out.set("inputError", error.text());
+  out.set("lessonMessage", error.text(Symbols::lesson));
   out.set("keys", key_array(error.keys));
   return out;
 }

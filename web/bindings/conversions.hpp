@@ -55,7 +55,8 @@ std::array<double, N> doubles_of(const val& array) {
   return values;
 }
 
-// A failure as the JS side expects it: { inputError: message, keys: [...] }.
+// A failure as the JS side expects it: { inputError: message, keys: [...],
+// lessonMessage: the message in the lesson's notation }.
 val failure(const InputError& error);
 template <typename T>
 val failure(const Result<T>& result) {

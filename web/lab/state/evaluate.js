@@ -26,7 +26,7 @@ function attempt(errors, call, keyNames = {}, orKeys = []) {
   } catch (error) {
     if (!(error instanceof AccelInputError)) throw error;
     const keys = error.keys.length > 0 ? error.keys.map((key) => keyNames[key] ?? key) : orKeys;
-    errors.push({ message: error.message, keys });
+    errors.push({ message: error.lessonMessage, keys });
     return undefined;
   }
 }
