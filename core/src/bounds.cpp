@@ -548,10 +548,13 @@ std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
 
   band.a_des = band_requests(family, velocity, range);
   band.nominal = band.a_des;
-  if (!selected) return std::nullopt;
+  return selected ? selected_line(family, velocity, *selected, band) : std::nullopt;
+}
+
+std::optional<InputError> selected_line(const ModelFamily& family, double velocity,
+                                        const JointModel& model, Band& band) {
   const std::vector<double>& a_des = band.a_des;
   const ModelFamily f = family;
-  const JointModel model = *selected;
   band.selected.resize(a_des.size());
   for (std::size_t i = 0; i < a_des.size(); ++i) {
     band.selected[i] = model_acceleration(f, model, velocity, a_des[i]);
@@ -569,7 +572,10 @@ std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
 Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
                         const std::optional<JointModel>& selected) {
   Band band;
-  if (auto broken = band_lines(family, velocity, range, selected, band)) return *broken;
+  if (auto broken = band_lines(family, velocity, range, std::nullopt, band)) return *broken;
+  if (selected) {
+    if (auto broken_model = check_model(*selected)) return *broken_model;
+  }
   const std::vector<double>& a_des = band.a_des;
   const std::size_t n = a_des.size();
   band.a_min.resize(n);
@@ -587,6 +593,11 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
     if (!finite(band.a_min[i]) || !finite(band.a_max[i])) {
       return band_error(family, velocity, a_des[i]);
     }
+  }
+  // The band's own rules first: where both break, the cause is in the box or
+  // the command (Jhat*a_des beyond the doubles), not in the selected model.
+  if (selected) {
+    if (auto broken = selected_line(family, velocity, *selected, band)) return *broken;
   }
   return band;
 }

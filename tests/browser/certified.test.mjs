@@ -12,7 +12,7 @@ import { after, before, test } from 'node:test';
 import { encloses, exactDecimal } from '../node/exact-reference.mjs';
 import {
   EVERY_ENGINE, PORTABLE, SCREENSHOTS, UNITS, assertBandPainted, bandPixels, certifiedBounds, chromiumOnly, core,
-  datasets, exactBounds, fixtures, openEmbed, openLab, readouts, startHost, startLab,
+  datasets, exactBounds, fixtures, messageText, openEmbed, openLab, readouts, startHost, startLab,
 } from './harness.mjs';
 
 const defaults = fixtures.defaults;
@@ -289,11 +289,11 @@ test('an input that breaks a rule: the core\'s message beside it and no band, as
     const params = { ...defaults, [key]: bad };
     assert.throws(() => certifiedBounds(params), (error) => {
       assert.equal(error.name, 'AccelInputError');
-      params.message = error.message;
+      params.message = error.lessonMessage;
       return true;
     });
     await page.fill(`#lab-${key}-box`, String(bad));
-    assert.equal(await page.textContent(`#lab-${key}-message`), params.message, key);
+    assert.equal(await messageText(page, key), params.message, key);
     assert.equal(await page.getAttribute(`#lab-${key}-box`, 'aria-invalid'), 'true');
     assert.equal((await datasets(page)).a_max.length, 0);
     assert.equal(await page.isVisible('#lab-plot-empty'), true);

@@ -3,7 +3,7 @@
 // when the value is fixed. A bad link opens the defaults with a note.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { EVERY_ENGINE, PORTABLE, datasets, exactBounds, fixtures, openLab, readouts, startLab } from './harness.mjs';
+import { EVERY_ENGINE, PORTABLE, datasets, exactBounds, fixtures, messageText, openLab, readouts, startLab } from './harness.mjs';
 
 const defaults = fixtures.defaults;
 const messageOf = (params) => fixtures.errors.find((e) => Object.entries(params)
@@ -12,7 +12,7 @@ const messageOf = (params) => fixtures.errors.find((e) => Object.entries(params)
 // What a student sees of one control and of the plot.
 async function look(page, key) {
   return {
-    message: await page.textContent(`#lab-${key}-message`),
+    message: await messageText(page, key),
     role: await page.getAttribute(`#lab-${key}-message`, 'role'),
     invalid: await page.getAttribute(`#lab-${key}-box`, 'aria-invalid'),
     band: (await datasets(page)).a_max.length,
@@ -51,10 +51,10 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
   const page = await openLab(lab);
   const slider = page.locator('#lab-rJ-slider');
   await slider.fill('1.2');
-  assert.equal(await page.textContent('#lab-rJ-message'), 'J_min = Ĵ − r_J = 1 − 1.2 = −0.2 must be > 0');
+  assert.equal(await messageText(page, 'rJ'), 'J_min = Ĵ − r_J = 1 − 1.2 = −0.2 must be > 0');
   assert.equal((await datasets(page)).a_max.length, 0);
   await slider.fill('0.2');
-  assert.equal(await page.textContent('#lab-rJ-message'), '');
+  assert.equal(await messageText(page, 'rJ'), '');
   assert.deepEqual((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);
   assert.deepEqual(page.problems, []);
   await page.close();
@@ -63,9 +63,26 @@ test('moving the r_J slider past Jhat breaks the box, moving it back recovers', 
 test('lowering Jhat below r_J puts the message beside Jhat, the control just moved', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-jHat-box', '0.2');
-  assert.equal(await page.textContent('#lab-jHat-message'), 'J_min = Ĵ − r_J = 0.2 − 0.2 = 0 must be > 0');
-  assert.equal(await page.textContent('#lab-rJ-message'), '');
+  assert.equal(await messageText(page, 'jHat'), 'J_min = Ĵ − r_J = 0.2 − 0.2 = 0 must be > 0');
+  assert.equal(await messageText(page, 'rJ'), '');
   assert.equal(await page.getAttribute('#lab-rJ-box', 'aria-invalid'), 'true');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('a Ĵ whose band leaves the doubles: the message in words beside Ĵ, the sweep range marked', EVERY_ENGINE, async () => {
+  const page = await openLab(lab);
+  await page.fill('#lab-jHat-box', '1e308');
+  assert.equal(await messageText(page, 'jHat'), 'the band at a_des = −2: Ĵ·a_des = 1e+308·(−2) is beyond the largest '
+    + 'number this lab can hold (about 1.8e308)');
+  for (const key of ['aFrom', 'aTo']) {
+    assert.equal(await messageText(page, key), '');
+    assert.equal(await page.getAttribute(`#lab-${key}-box`, 'aria-invalid'), 'true');
+  }
+  assert.equal((await datasets(page)).a_max.length, 0);
+  await page.fill('#lab-jHat-box', '1');
+  assert.equal(await messageText(page, 'jHat'), '');
+  assert.ok((await datasets(page)).a_max.length > 200);
   assert.deepEqual(page.problems, []);
   await page.close();
 });
@@ -73,10 +90,10 @@ test('lowering Jhat below r_J puts the message beside Jhat, the control just mov
 test('an empty number box asks for a number and removes the band', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-v-box', '');
-  assert.equal(await page.textContent('#lab-v-message'), 'Enter a number.');
+  assert.equal(await messageText(page, 'v'), 'Enter a number.');
   assert.equal((await datasets(page)).a_max.length, 0);
   await page.fill('#lab-v-box', '-2');
-  assert.equal(await page.textContent('#lab-v-message'), '');
+  assert.equal(await messageText(page, 'v'), '');
   assert.equal((await readouts(page)).acceleration.value, exactBounds({ ...defaults, v: -2 }).acceleration);
   assert.deepEqual(page.problems, []);
   await page.close();
@@ -99,7 +116,7 @@ test('an empty sweep range keeps the readouts but draws no band', PORTABLE, asyn
 test('a position outside [-1, 1] drops the selected model but keeps the band', PORTABLE, async () => {
   const page = await openLab(lab);
   await page.fill('#lab-sJ-box', '2');
-  assert.equal(await page.textContent('#lab-sJ-message'), fixtures.positionErrors[0].lessonMessage);
+  assert.equal(await messageText(page, 'sJ'), fixtures.positionErrors[0].lessonMessage);
   const sets = await datasets(page);
   assert.ok(sets.a_max.length > 200);
   assert.equal(sets['selected a'].length, 0);
@@ -112,7 +129,7 @@ test('a position outside [-1, 1] drops the selected model but keeps the band', P
 
 test('a link that breaks a rule opens on that case with the message', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?rJ=1');
-  assert.equal(await page.textContent('#lab-rJ-message'), messageOf({ rJ: 1 }));
+  assert.equal(await messageText(page, 'rJ'), messageOf({ rJ: 1 }));
   assert.equal(await page.inputValue('#lab-rJ-box'), '1');
   assert.equal((await datasets(page)).a_max.length, 0);
   assert.deepEqual(page.problems, []);

@@ -190,6 +190,19 @@ export function readouts(page, scope = ':root') {
   ])));
 }
 
+// The message beside a control as a student reads it: each hatted letter
+// (hats.js) as the letter and its hat (Ĵ), without the name a screen reader
+// hears for it.
+export function messageText(page, key) {
+  return page.evaluate((id) => {
+    const shown = document.getElementById(id).cloneNode(true);
+    for (const hatted of shown.querySelectorAll('.hatted')) {
+      hatted.replaceWith(`${hatted.querySelector('.hat').firstChild.data}\u0302`);
+    }
+    return shown.textContent.normalize('NFC');
+  }, `lab-${key}-message`);
+}
+
 // Two pixels of the page's plot at a_des = 1.5: one inside the band, between
 // the nominal line and a_max and clear of every line, one above the band.
 // Proves the band is painted, not only in the datasets.

@@ -314,6 +314,19 @@ TEST(Sweep, EachRequestIsTheDoubleNearestToItsDecimal) {
   EXPECT_EQ(tenths.value().a_des, (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}));
 }
 
+TEST(Sweep, ABandBeyondTheDoublesIsNamedBeforeTheSelectedLine) {
+  // Both leave the doubles at a_des = -2; the cause is Jhat*a_des, which the
+  // message names with its keys, not the model's acceleration.
+  const ModelFamily f = family_from_half_widths({1e308, 0.2, 0.2, 0.1, 0.2}).value();
+  const JointModel model = model_at(f, {0.5, 0.5, -0.5}).value();
+  const auto band = sweep_band(f, 1.0, {-2, 2, 201}, model);
+  ASSERT_FALSE(band.ok());
+  EXPECT_EQ(band.input_error().text(Symbols::lesson),
+            "the band at a_des = −2: Ĵ·a_des = 1e+308·(−2) is beyond the largest number this lab "
+            "can hold (about 1.8e308)");
+  EXPECT_EQ(band.input_error().keys, (std::vector<std::string>{"jHat", "from", "to"}));
+}
+
 TEST(Sweep, AKinkOffTheGridIsAddedAtItsPlace) {
   // Steps of 0.5 from -1.3: -0.3 is a grid point, the kink near 0.3 is not.
   // N_min = a - 0.1 - 0.2 is zero at the exact 0.1 + 0.2 of the doubles, which

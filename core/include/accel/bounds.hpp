@@ -307,5 +307,9 @@ Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepR
 std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
                                      const SweepRange& range,
                                      const std::optional<JointModel>& selected, Band& band);
+// The selected model's line over band.a_des (band_lines does this when given
+// the model), refused where it leaves the doubles.
+std::optional<InputError> selected_line(const ModelFamily& family, double velocity,
+                                        const JointModel& model, Band& band);
 
 }  // namespace accel

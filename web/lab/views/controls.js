@@ -155,7 +155,8 @@ export function createControls(idFor, onInput) {
         named.forEach((key) => invalid.add(key));
       }
       for (const [key, control] of controls) {
-        control.message.textContent = (messages.get(key) ?? []).join(' ');
+        // The core's messages name Ĵ and B̂ (AccelInputError.lessonMessage), hatted as everywhere.
+        control.message.replaceChildren(...hatNodes((messages.get(key) ?? []).join(' ')));
         control.root.classList.toggle('is-invalid', invalid.has(key));
         control.inputs.forEach((input) => input.setAttribute('aria-invalid', String(invalid.has(key))));
       }
