@@ -435,7 +435,11 @@ test('a band beyond the doubles is drawn to the plot\'s edge, certified, and the
   const sweep = core.sweep({ ...texts, certified: true }, { from: -1e300, to: 1e300, points: 201, model });
   assert.equal(sweep.lo[0], -Infinity);
   assert.equal(sweep.hi.at(-1), Infinity);
-  const { min, max } = await page.evaluate(() => window.accelLab.chart.scales.y);
+  // Only the two numbers: the scale object is cyclic, which WebDriver cannot return.
+  const { min, max } = await page.evaluate(() => {
+    const { min: low, max: high } = window.accelLab.chart.scales.y;
+    return { min: low, max: high };
+  });
   const drawn = (ends) => Array.from(sweep.aDes, (x, i) => [x, ends[i] === Infinity ? max : ends[i] === -Infinity ? min : ends[i]]);
   const sets = await datasets(page);
   assert.deepEqual(sets.a_min, drawn(sweep.lo));

@@ -89,17 +89,22 @@ function isShown(element) {
   return box.width > 0 && box.height > 0 && getComputedStyle(element).visibility !== 'hidden';
 }
 
-// Runs in the page: Playwright's fill for a control set by value (a slider),
-// or else focus and a note that the text is to be typed.
-function prepareFill(element, value) {
+// Runs in the page: Playwright's fill. A control set by value (a slider)
+// gets the value and its input and change events; a text box gets its text
+// selected and replaced by one insertText edit, as Playwright does, so a
+// 10,000-character decimal is one input event in every engine, not 10,000
+// keystrokes over WebDriver.
+function fillElement(element, value) {
   if (['range', 'color', 'date', 'time'].includes(element.type)) {
     Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, 'value').set.call(element, value);
     element.dispatchEvent(new Event('input', { bubbles: true }));
     element.dispatchEvent(new Event('change', { bubbles: true }));
-    return 'set';
+    return;
   }
   element.focus();
-  return 'type';
+  element.select();
+  if (value === '') document.execCommand('delete');
+  else document.execCommand('insertText', false, value);
 }
 
 const json = (arg) => (arg === undefined ? 'undefined' : JSON.stringify(arg));
@@ -177,16 +182,11 @@ class Locator {
   }
 
   async fill(value, options) {
-    if (await this.evaluateOne(prepareFill, value, { ...options, visible: true }) === 'set') return;
+    await this.evaluateOne(() => true, undefined, { ...options, visible: true });
+    // The window takes the focus first, as an edit in an unfocused window
+    // may not fire its events.
     await this.scope.takeFocus();
-    // Focused again, as taking the focus may click beside the text; typing
-    // then replaces what the box holds.
-    await this.evaluateOne((element) => {
-      element.focus();
-      element.select();
-    });
-    if (value === '') await this.scope.press('Backspace');
-    else await this.scope.type(value);
+    await this.evaluateOne(fillElement, value);
   }
 
   focus(options) {
