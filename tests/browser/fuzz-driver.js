@@ -11,6 +11,7 @@
 // core's formatter (an exact value's digits where certain, marked, else the
 // enclosure rounded outward); and of a hidden part, nothing.
 import { AccelInputError, loadCore } from './api.js';
+import { textBeyondDouble } from './typed-numbers.js';
 
 const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
 const POSITION_KEYS = ['sJ', 'sB', 'sD'];
@@ -50,10 +51,14 @@ const zeroedText = (text) => Number(text) === 0 && /^[^eE]*[1-9]/.test(text);
 
 // What the page must show for state, from the independent core; typed: the
 // texts typed into the boxes since their numbers last came from elsewhere.
-// Certified, each parameter goes as its typed text or else its shortest
-// decimal text; the selected model stays plain. A typed nonzero number that
-// reads as 0 is refused wherever the page holds it as a double.
+// Certified, each parameter goes as its typed text where that is another
+// real than its double's shortest text (typed-numbers.js), or else as that
+// shortest text, which messages show; the selected model stays plain. A
+// typed nonzero number that reads as 0 is refused wherever the page holds it
+// as a double.
 function expected(core, state, typed) {
+  const asTyped = (key) => (typed[key] === undefined ? undefined : textBeyondDouble(typed[key], state[key]))
+    ?? String(state[key]);
   const nan = TYPED_KEYS.filter((key) => (key in ACTUAL_KEYS ? Number.isNaN(state[key]) : !Number.isFinite(state[key])));
   const zeroed = NUMBER_KEYS.filter((key) => typed[key] !== undefined && zeroedText(typed[key])
     && !(state.certified && PARAMETER_KEYS.includes(key)));
@@ -64,13 +69,13 @@ function expected(core, state, typed) {
       return call();
     } catch (error) {
       if (!(error instanceof AccelInputError)) throw error;
-      errors.push(error.message);
+      errors.push(error.lessonMessage);
       return undefined;
     }
   };
   const params = pick(state, PARAMETER_KEYS);
   const asked = state.certified
-    ? { ...Object.fromEntries(PARAMETER_KEYS.map((key) => [key, typed[key] ?? String(state[key])])), certified: true } : params;
+    ? { ...Object.fromEntries(PARAMETER_KEYS.map((key) => [key, asTyped(key)])), certified: true } : params;
   const bounds = attempt(() => core.bounds(asked));
   if (!bounds) return { nan, zeroed, errors };
   const atPosition = attempt(() => core.selectedModel(params, pick(state, POSITION_KEYS)));
@@ -162,11 +167,21 @@ function differences(root, lab, state, want, core) {
       found.push(`candidate ${cell.dataset.candidate}: "${cell.textContent}" ${cell.dataset.value} ${cell.dataset.attains}`);
     }
   }
-  // The note that explains certified mode shows exactly while it is on, with the readouts.
-  if (root.querySelector('[data-part="certified-note"]').hidden === (state.certified && !hidden('readouts'))) found.push('the certified note');
+  // The note beside the readouts shows while certified mode is on, and in plain
+  // mode where the core's error bound reaches the sixth decimal shown.
+  const bound = want.bounds?.errorBound;
+  const rounding = Boolean(bound) && Math.max(...bound.acceleration, bound.worstError ?? 0) >= 5e-7;
+  const noted = !hidden('readouts') && (state.certified || rounding);
+  if (root.querySelector('[data-part="certified-note"]').hidden === noted) found.push('the readouts\' note');
   if (root.querySelector('[data-part="certified"] input').checked !== state.certified) found.push('the certified switch');
   // The messages: "Enter a number." beside each empty box, the core's message somewhere in the lab.
-  const messages = [...root.querySelectorAll('.control-message, [data-part="global-error"]')].map((e) => e.textContent).join(' ');
+  // Each as a student reads it: a hatted letter (hats.js) as the letter and its hat, not its spoken name.
+  const seen = (element) => {
+    const copy = element.cloneNode(true);
+    for (const hatted of copy.querySelectorAll('.hatted')) hatted.replaceWith(`${hatted.querySelector('.hat').firstChild.data}\u0302`);
+    return copy.textContent.normalize('NFC');
+  };
+  const messages = [...root.querySelectorAll('.control-message, [data-part="global-error"]')].map(seen).join(' ');
   for (const key of want.nan) {
     if (root.querySelector(`#lab-${key}-message`).textContent !== 'Enter a number.') found.push(`no "Enter a number." beside ${key}`);
   }

@@ -43,7 +43,12 @@ async function serveFuzzFiles(page, origin) {
     entryPoints: [new URL('../../web/api/index.mjs', import.meta.url).pathname],
     bundle: true, format: 'esm', platform: 'browser', write: false, logLevel: 'warning',
   })).outputFiles[0].text;
-  const files = { 'api.js': api, 'fuzz-driver.js': await readFile(new URL('fuzz-driver.js', import.meta.url), 'utf8') };
+  const files = {
+    'api.js': api,
+    'fuzz-driver.js': await readFile(new URL('fuzz-driver.js', import.meta.url), 'utf8'),
+    // Which typed texts certified mode passes as typed: the page's rule, a module without imports.
+    'typed-numbers.js': await readFile(new URL('../../web/lab/state/typed-numbers.js', import.meta.url), 'utf8'),
+  };
   await page.route(`${origin}__fuzz__/*`, (route) => route.fulfill({
     contentType: 'text/javascript', body: files[new URL(route.request().url()).pathname.split('/').pop()],
   }));
