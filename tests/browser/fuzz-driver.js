@@ -184,7 +184,8 @@ function differences(root, lab, state, want, core) {
   for (const [label, ys] of [['a_min', band?.lo], ['a_max', band?.hi], ['nominal a', sweep?.nominal],
     ['selected a', hidden('selected') ? undefined : sweep?.selected]]) {
     const data = sets[label];
-    if (!sameNumbers(data.map((p) => p.y), ys ? Array.from(ys) : []) || (ys && !sameNumbers(data.map((p) => p.x), Array.from(sweep.aDes)))) {
+    // An infinite certified end is drawn at the plot's edge and keeps its value (chart.js).
+    if (!sameNumbers(data.map((p) => p.value ?? p.y), ys ? Array.from(ys) : []) || (ys && !sameNumbers(data.map((p) => p.x), Array.from(sweep.aDes)))) {
       found.push(`the plotted ${label} is not the core's sweep`);
     }
   }
