@@ -54,7 +54,9 @@ test('the CSV\'s requests read as decimals (-1.86), and the kink at -0.3 is one 
   // -2, -1.98, ..., 2, each the decimal as written, no float noise.
   assert.deepEqual(requests, Array.from({ length: 201 }, (_, i) => String(Number((-2 + 0.02 * i).toFixed(2)))));
   assert.equal(requests[7], '-1.86');
-  assert.deepEqual(rows.filter((row) => row.startsWith('-0.3,')), ['-0.3,-0.7500000000000001,3.469446951953614e-17,-0.3,-0.409090909090909']);
+  // a_max there is the plain end, off the exact 3.469446951953614e-17 by less than an ulp of the
+  // terms (0.3): within its error bound (docs/accuracy.md), which is what Certified is for.
+  assert.deepEqual(rows.filter((row) => row.startsWith('-0.3,')), ['-0.3,-0.7500000000000001,6.938893903907228e-17,-0.3,-0.409090909090909']);
   assert.deepEqual(page.problems, []);
   await page.close();
 });
