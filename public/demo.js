@@ -5,7 +5,12 @@
 import { mountLab } from './accel-lab.js';
 
 const SHARED_KEYS = ['jHat', 'rJ', 'bHat', 'rB', 'dMax', 'v'];
-const view = { embed: true, presets: 'none', controls: [...SHARED_KEYS, 'aDes', 'actions'] };
+// The demo page and its labs are light or dark as the reader's system is (page.css).
+const view = { embed: true, theme: 'auto', presets: 'none', controls: [...SHARED_KEYS, 'aDes', 'actions'] };
+const system = matchMedia('(prefers-color-scheme: dark)');
+const followSystem = () => { document.documentElement.dataset.scheme = system.matches ? 'dark' : 'light'; };
+followSystem();
+system.addEventListener('change', followSystem);
 
 const labs = await Promise.all([
   mountLab(document.getElementById('positive'), { ...view, id: 'positive', aDes: 1 }),

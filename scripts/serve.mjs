@@ -35,13 +35,15 @@ const TYPES = {
 // and styles come from the lab's own files only, and 'wasm-unsafe-eval' (not
 // 'unsafe-eval') lets it compile the core. No frame-ancestors and no
 // X-Frame-Options: any course page may frame the lab (embed=1); the lab
-// accepts no message from its host.
+// accepts no message from its host. frame-src 'self': the Share and embed
+// dialog previews the embed in a frame of the lab's own.
 export const CONTENT_SECURITY_POLICY = [
   "default-src 'none'",
   "script-src 'self' 'wasm-unsafe-eval'",
   "style-src 'self'",
   "img-src 'self' data:",
   "connect-src 'self'",
+  "frame-src 'self'",
   "base-uri 'none'",
   "form-action 'none'",
 ].join('; ');

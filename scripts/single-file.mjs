@@ -82,6 +82,8 @@ export async function buildSingleFile(root, outFile) {
     `script-src ${sha256(script)} 'wasm-unsafe-eval'`,
     `style-src ${Object.values(styleText).map(sha256).join(' ')}`,
     'img-src data:',
+    // The Share and embed dialog's preview: this file, framed.
+    "frame-src 'self' file:",
     "base-uri 'none'",
     "form-action 'none'",
   ].join('; ');

@@ -13,7 +13,7 @@ import { createControls } from '../views/controls.js';
 import { sharedCore } from '../state/core.js';
 import { evaluate } from '../state/evaluate.js';
 import { showNote } from '../views/note.js';
-import { CONTROL_NAMES } from '../state/option-schema.js';
+import { CONTROL_NAMES, DEFAULT_VIEW } from '../state/option-schema.js';
 import { applyState, publicState, readOptions } from '../state/options.js';
 import { createPlotTable } from '../views/plot-table.js';
 import { ACTUAL_KEYS, QUANTITIES } from '../state/quantities.js';
@@ -24,6 +24,14 @@ import { createLabMarkup } from '../views/template.js';
 import { typedPatch } from '../state/typed-numbers.js';
 import { queryFor } from '../state/url.js';
 import { createWaiting } from '../views/waiting.js';
+import { translator } from '../state/i18n.js';
+import { LAB_EVENTS, createLabEvents } from '../state/lab-events.js';
+import { lockedChanges, studentPatch } from '../state/locks.js';
+import { createLabTools } from '../views/lab-tools.js';
+import { translateHats, translateLab } from '../views/lab-text.js';
+import { createLockView } from '../views/lock-view.js';
+import { createShareDialog } from '../views/share-dialog.js';
+import { followTheme, themeOf } from '../views/theme.js';
 
 // Where each quantity's control sits, in order.
 const CONTROL_GROUPS = {
@@ -33,9 +41,6 @@ const CONTROL_GROUPS = {
   'position-controls': ['sJ', 'sB', 'sD'],
   'actual-controls': ACTUAL_KEYS,
 };
-
-// What a handle's on() listens to: every change of the state, and a reveal.
-const EVENTS = ['change', 'reveal'];
 
 const mountedIds = new Set();
 let mounted = 0;
@@ -54,6 +59,8 @@ function removeUnshown(root, view) {
   if (!ACTUAL_KEYS.some((key) => view.controls.includes(key))) part('actual-hint').remove();
   if (view.presets.length === 0) part('presets-panel').remove();
   if (view.embed) part('lesson').remove();
+  // Sharing and embedding is the teacher's, on the full lab.
+  if (view.embed) part('share')?.remove();
 }
 
 // Then every group and panel left with no control, so no empty frame or
@@ -94,39 +101,55 @@ export async function mountLab(element, options = {}) {
   // Everything is built before the core arrives, so the lab shows its
   // controls at once and only the numbers wait.
   const state = createState(initial);
+  const events = createLabEvents(state);
+  // What the student's inputs may set: never a locked value (locks.js).
+  const studentState = { ...state, set: (patch) => state.set(studentPatch(state.get(), patch)) };
+  const words = () => translator(state.get().lang);
   let lastEdited = null;
   const controls = createControls(idFor, (key, value, text) => {
     lastEdited = key;
-    state.set(releasingExplicit(typedPatch(key, value, text)));
+    studentState.set(releasingExplicit(typedPatch(key, value, text)));
   });
   for (const [name, keys] of Object.entries(CONTROL_GROUPS)) {
     controls.mount(part(name), keys.filter((key) => view.controls.includes(key)));
   }
   const choices = createChoices(
     { presetList: part('presets'), positionList: part('positions'), resetButton: part('reset') },
-    state,
+    studentState,
     { presets: view.presets, radioName: idFor('position') },
   );
-  const switches = createSwitches(part, state);
+  // A preset button's press is an event of its own (lab-events.js).
+  part('presets')?.addEventListener('click', (event) => {
+    const slug = event.target.closest('button[data-preset]')?.dataset.preset;
+    if (slug) events.applyingPreset(slug, 'button', () => {});
+  });
+  const switches = createSwitches(part, studentState);
   removeEmpty(root, view);
+  const stopTheme = followTheme(root, themeOf(view), () => chart.repaint());
+  const lockView = createLockView(root, idFor);
+  const tools = createLabTools(part('tools'), {
+    idFor, root, embed: view.embed, setLanguage: (lang) => state.set({ lang }),
+  });
 
   const chart = createChart(part('plot'), {
     emptyNote: part('plot-empty'), captionText: part('plot-caption'), description: part('plot-description'),
     legend: part('legend'),
   });
-  // Who revealed: the button, or the handle (reveal, setState); the
-  // 'reveal' event says so, and the button moves focus to the caption, which
-  // now says what was revealed.
-  let revealedBy = 'handle';
+  // The Reveal button moves focus to the caption, which now says what was
+  // revealed; the 'reveal' event says who revealed (lab-events.js).
   const waiting = createWaiting({ box: part('waiting'), text: part('waiting-text'), button: part('reveal') }, () => {
-    revealedBy = 'button';
-    state.set({ hide: [] });
+    events.revealing('button', () => state.set({ hide: [] }));
     part('plot-caption').focus();
   });
   const readouts = createReadouts(part('readouts'));
   const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table'), bandWords: part('data-band') });
   const announcer = createAnnouncer(part('announcer'));
   const link = () => new URL(queryFor(state.get(), view), base).href;
+  // The full lab on this case: the state (with what it hides and locks, in
+  // its language), without the embed's choice of controls, presets and look.
+  const fullLink = () => new URL(queryFor(state.get(), { ...view, embed: false, controls: DEFAULT_VIEW.controls,
+    presets: DEFAULT_VIEW.presets, theme: null, events: false }), base).href;
+  if (part('share')) createShareDialog(part('share'), { idFor, root, base, state: state.get, view, words });
   let latest = null;
   const actions = part('actions') && createActions({
     container: part('actions'),
@@ -137,9 +160,23 @@ export async function mountLab(element, options = {}) {
     linkField: part('link-field'),
   }, { link, latest: () => latest });
 
+  let shownLang = null;
+  // The words, in the lab's language: all of them when it changes.
+  function renderWords(current) {
+    const t = translator(current.lang);
+    if (current.lang !== shownLang) {
+      shownLang = current.lang;
+      root.lang = current.lang;
+      translateLab(root, t);
+    }
+    tools.render(current.lang, t, fullLink());
+    lockView.render(current, t);
+    return t;
+  }
   controls.sync(state.get());
   choices.sync(state.get());
   switches.sync(state.get());
+  renderWords(state.get());
   actions?.render({});
 
   let core;
@@ -165,21 +202,11 @@ export async function mountLab(element, options = {}) {
     table.render(result);
     actions?.render(result);
     announcer.render(result);
+    translateHats(root, renderWords(current));
   }
   state.subscribe(render);
   render(state.get());
   root.dataset.ready = 'true';
-
-  // 'reveal' listeners hear which parts a change showed again, after the redraw.
-  const revealListeners = new Set();
-  let hidden = state.get().hide;
-  state.subscribe((current) => {
-    const revealed = hidden.filter((part) => !current.hide.includes(part));
-    const by = revealedBy;
-    hidden = current.hide;
-    revealedBy = 'handle';
-    if (revealed.length) for (const listener of revealListeners) listener({ revealed, by });
-  });
 
   let destroyed = false;
   const alive = () => {
@@ -192,7 +219,20 @@ export async function mountLab(element, options = {}) {
     getState: () => publicState(state.get()),
     setState(patch) {
       alive();
-      state.set(applyState(state.get(), patch));
+      const next = applyState(state.get(), patch);
+      const locked = lockedChanges(state.get(), next);
+      if (locked.length) throw new TypeError(`${locked.join(', ')} locked; unlock first (unlock(), or setState with lock)`);
+      const apply = () => state.set(next);
+      if (patch?.preset) events.applyingPreset(patch.preset, 'handle', apply);
+      else apply();
+    },
+    // Locks keys (as lock=), or unlocks them ('all', the default, or a list).
+    lock(keys) {
+      handle.setState({ lock: keys });
+    },
+    unlock(keys = 'all') {
+      const release = keys === 'all' ? state.get().lock : keys;
+      handle.setState({ lock: state.get().lock.filter((key) => !release.includes(key)) });
     },
     // Shows every hidden part; hide(parts) holds back parts again ('all',
     // 'none' or a list of band, readouts, candidates, selected), for a next
@@ -205,26 +245,17 @@ export async function mountLab(element, options = {}) {
     },
     on(event, listener) {
       alive();
-      if (!EVENTS.includes(event)) throw new TypeError(`unknown lab event ${String(event)}; there are only 'change' and 'reveal'`);
+      if (!LAB_EVENTS.includes(event)) throw new TypeError(`unknown lab event ${String(event)}; there are only ${LAB_EVENTS.join(', ')}`);
       if (typeof listener !== 'function') throw new TypeError(`on('${event}', listener) needs a function`);
-      // A failing listener is reported, not thrown into the lab's redraw, so
-      // a bug in the host page cannot leave this lab half drawn.
-      const guarded = (...args) => {
-        try {
-          listener(...args);
-        } catch (error) {
-          reportError(error);
-        }
-      };
-      if (event === 'change') return state.subscribe(() => guarded(handle.getState()));
-      revealListeners.add(guarded);
-      return () => revealListeners.delete(guarded);
+      return events.on(event, event === 'change' ? () => listener(handle.getState()) : listener);
     },
     link,
     destroy() {
       if (destroyed) return;
       destroyed = true;
-      revealListeners.clear();
+      events.clear();
+      stopTheme();
+      tools.destroy();
       announcer.destroy();
       table.destroy();
       chart.destroy();

@@ -7,6 +7,8 @@
 // link parameters to it. A part (the named positions, the reset, ...) is no
 // option but a name controls= takes.
 import { HIDEABLE_PARTS } from './hidden-parts.js';
+import { LANGUAGE_CODES } from './i18n.js';
+import { LOCKABLE } from './locks.js';
 import { PRESETS, presetSlug } from './presets.js';
 import { ACTUAL_KEYS, FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
 
@@ -33,10 +35,19 @@ export const OPTIONS = Object.freeze([
   // null is what getState() reports when no preset matches.
   { ...stateOption('preset', 'preset', LINK_AND_MOUNT), default: null, values: PRESET_NAMES },
   { ...stateOption('hide', 'list', LINK_AND_MOUNT), values: HIDEABLE_PARTS },
+  // Shown read-only, for a task that fixes part of the case (locks.js).
+  { ...stateOption('lock', 'list', LINK_AND_MOUNT), values: LOCKABLE },
+  // Switched at run time by the language menu or setState, keeping the rest.
+  { ...stateOption('lang', 'choice', LINK_AND_MOUNT), values: LANGUAGE_CODES },
   { name: 'embed', type: 'boolean', default: false, in: LINK_AND_MOUNT, role: 'view' },
   { name: 'controls', type: 'list', default: CONTROL_NAMES, values: CONTROL_NAMES, in: LINK_AND_MOUNT, role: 'view' },
   // A link may name a preset loosely ("Exact nominal model").
   { name: 'presets', type: 'preset list', default: PRESET_NAMES, values: PRESET_NAMES, in: LINK_AND_MOUNT, role: 'view' },
+  // null: auto on a page of its own, light embedded, so an embed paints no
+  // dark box into a light course page (theme.js).
+  { name: 'theme', type: 'choice', default: null, values: Object.freeze(['auto', 'light', 'dark']), in: LINK_AND_MOUNT, role: 'view' },
+  // Post the lab's events to the parent window (host-events.js).
+  { name: 'events', type: 'boolean', default: false, in: LINK_AND_MOUNT, role: 'view' },
   // The prefix of every id inside the lab, and where its links point.
   { name: 'id', type: 'id', in: ['mount'], role: 'page' },
   { name: 'linkBase', type: 'link base', in: ['mount'], role: 'page' },

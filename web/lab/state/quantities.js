@@ -62,12 +62,15 @@ export const UNIT_ASCII = Object.fromEntries(Object.entries(UNITS).map(([k, u]) 
 export const UNIT_SPOKEN = Object.fromEntries(Object.entries(UNITS).map(([k, u]) => [k, u.spoken]));
 
 // typed: the texts numbers were typed as, where they say more (state.js).
-// hide: the parts not shown until the student reveals them (hidden-parts.js).
+// hide: the parts not shown until the student reveals them (hidden-parts.js);
+// lock: the quantities shown read-only (locks.js); lang: the language (i18n.js).
 export const INITIAL_STATE = Object.freeze({
   ...Object.fromEntries([...NUMBER_KEYS, ...ACTUAL_KEYS].map((key) => [key, QUANTITIES[key].initial])),
   certified: false,
   typed: Object.freeze({}),
   hide: Object.freeze([]),
+  lock: Object.freeze([]),
+  lang: 'en',
 });
 
 export function pick(state, keys) {

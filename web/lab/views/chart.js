@@ -293,6 +293,8 @@ export function createChart(canvas, { emptyNote, captionText, description, legen
   addEventListener('afterprint', toScreen);
   return {
     chart,
+    // After the lab's theme switched its palette (theme.js).
+    repaint: toScreen,
     render(result, state) {
       plot(chart, result, state);
       for (const item of legend.querySelectorAll('[data-shows]')) item.hidden = !result.shown[item.dataset.shows];

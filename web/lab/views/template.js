@@ -72,6 +72,7 @@ const LAB = `
 
     <div class="panel figure">
       <h2 class="visually-hidden">The acceleration band over the requested acceleration</h2>
+      <div class="lab-tools" data-part="tools" role="group"></div>
       <div class="waiting" data-part="waiting" hidden>
         <p data-part="waiting-text"></p>
         <button type="button" class="reveal" data-part="reveal" data-action="reveal">Reveal</button>
@@ -94,6 +95,7 @@ const LAB = `
 
     <div class="actions" data-part="actions" role="group" aria-label="Share and export">
       <button type="button" data-part="copy-link">Copy link</button>
+      <button type="button" data-part="share" data-action="share" aria-haspopup="dialog">Share and embed…</button>
       <button type="button" data-part="download-png">Download PNG</button>
       <button type="button" data-part="download-csv">Download CSV</button>
       <p class="actions-status" data-part="actions-status" role="status"></p>

@@ -10,6 +10,7 @@ import { CONTROL_NAMES } from '../../lab/state/option-schema.js';
 import { INITIAL_STATE, PARAMETER_KEYS, pick } from '../../lab/state/quantities.js';
 import { ignoredNote } from '../../lab/state/url.js';
 import { showNote } from '../../lab/views/note.js';
+import { followTheme } from '../../lab/views/theme.js';
 import { INTERIOR, STEP_NAMES } from '../check/comparisons.js';
 import { EXERCISES } from '../check/exercises.js';
 import { RELATIVE_TOLERANCE } from '../check/tolerance.js';
@@ -56,6 +57,8 @@ export async function startLesson({ labPage }) {
   const urlNote = document.getElementById('url-note');
   showNote(urlNote, ignoredNote(notes));
   document.documentElement.classList.toggle('is-embed', options.embed);
+  // The lesson's styles follow the reader's system (lesson.css), and so do its page and lab.
+  followTheme(document.documentElement, 'auto');
   const main = document.getElementById('lesson');
   keepOnly(main, embeddedTask(options));
   if (options.embed) reportHeight();
@@ -85,7 +88,7 @@ export async function startLesson({ labPage }) {
   if (labElement) {
     labHome.append(labElement);
     lab = await mountLab(labElement, {
-      id: 'lab', embed: true, hide: HIDDEN_PARTS, controls: CONTROL_NAMES.filter((name) => name !== 'actions'), linkBase: labPage,
+      id: 'lab', embed: true, theme: 'auto', hide: HIDDEN_PARTS, controls: CONTROL_NAMES.filter((name) => name !== 'actions'), linkBase: labPage,
     });
     // The lesson's lab, for tests and the console, as on the lab's page.
     window.accelLab = lab;
