@@ -65,13 +65,16 @@ test('the default lab writes an empty link, and every option read from a link re
   // One value other than the default for each option a link takes.
   const query = '?preset=negative-acceleration&jHat=1.5&rJ=0.3&bHat=0.4&rB=0.05&dMax=0.1&v=-2&aDes=0.5&sJ=-1&sB=0.25'
     + '&sD=1&aFrom=-3&aTo=4&actualJ=0.1&actualB=0.2&actualD=0&certified=1&hide=selected,band&embed=1'
-    + '&controls=aDes,rJ,certified,reset&presets=zero-acceleration-command';
+    + '&controls=aDes,rJ,certified,reset&presets=zero-acceleration-command&lock=rJ,certified&lang=de&theme=dark&events=1';
   const read = fromLink(query);
   assert.deepEqual(readQuery(query).notes, []);
   const again = fromLink(queryFor(read.state, read.view));
   assert.deepEqual(again, read);
-  assert.deepEqual(read.view, { embed: true, controls: ['rJ', 'aDes', 'certified', 'reset'], presets: ['zero-acceleration-command'] });
-  assert.deepEqual([read.state.actualJ, read.state.actualD, read.state.hide], [0.1, 0, ['band', 'selected']]);
+  assert.deepEqual(read.view, {
+    embed: true, controls: ['rJ', 'aDes', 'certified', 'reset'], presets: ['zero-acceleration-command'], theme: 'dark', events: true,
+  });
+  assert.deepEqual([read.state.actualJ, read.state.actualD, read.state.hide, read.state.lock, read.state.lang],
+    [0.1, 0, ['band', 'selected'], ['rJ', 'certified'], 'de']);
   for (const { name, role } of optionsIn('url')) {
     if (name !== 'preset') assert.notDeepEqual((role === 'view' ? read.view : read.state)[name], (role === 'view' ? DEFAULT_VIEW : initial.state)[name], name);
   }

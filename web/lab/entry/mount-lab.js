@@ -196,7 +196,7 @@ export async function mountLab(element, options = {}) {
     controls.sync(current);
     choices.sync(current);
     switches.sync(current);
-    waiting.render(current.hide);
+    waiting.render(current.hide, current.lang);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
     readouts.render(result);
     table.render(result);

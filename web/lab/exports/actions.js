@@ -2,6 +2,7 @@
 // the band (CSV). Each acts on the state and result on screen, so a file
 // always shows what the student sees; the downloads are off while there is
 // no band to export.
+import { translate } from '../state/i18n.js';
 import { caseFileStem } from '../views/case-text.js';
 import { sweepCsv } from './csv.js';
 import { figurePng } from './figure-png.js';
@@ -25,7 +26,8 @@ function download(container, blob, fileName) {
 // latest() = { state, result }.
 export function createActions(parts, lab) {
   const { copyLink, downloadPng, downloadCsv, status, linkField, container } = parts;
-  const say = (text) => { status.textContent = text; };
+  // A status in the lab's language now.
+  const say = (key) => { status.textContent = translate(lab.latest()?.state.lang ?? 'en', key); };
 
   copyLink.addEventListener('click', async () => {
     const link = lab.link();
@@ -33,28 +35,28 @@ export function createActions(parts, lab) {
     try {
       await navigator.clipboard.writeText(link);
       linkField.hidden = true;
-      say('Link copied.');
+      say('status.linkCopied');
     } catch {
       // No clipboard (an iframe without allow="clipboard-write", an old
       // browser): the link is shown selected, to copy by hand.
       linkField.hidden = false;
       linkField.focus();
       linkField.select();
-      say('Copy the selected link.');
+      say('status.copySelected');
     }
   });
 
   downloadPng.addEventListener('click', async () => {
     const { state, result } = lab.latest();
     download(container, await figurePng(container, result, state), `${caseFileStem(state)}.png`);
-    say('Figure downloaded.');
+    say('status.figure');
   });
 
   downloadCsv.addEventListener('click', () => {
     const { state, result } = lab.latest();
     const csv = new Blob([sweepCsv(result, state, lab.link())], { type: 'text/csv;charset=utf-8' });
     download(container, csv, `${caseFileStem(state)}.csv`);
-    say('Data downloaded.');
+    say('status.data');
   });
 
   return {

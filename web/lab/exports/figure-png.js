@@ -4,10 +4,11 @@
 // palette whatever the screen's: a transparent PNG loses its dark text on a
 // dark slide or in a dark-mode viewer.
 import { Legend, defaults, layouts } from 'chart.js';
+import { translate } from '../state/i18n.js';
+import { plainText } from '../views/rich-text.js';
 import { buildChart, captionLines, paletteOf, plot } from '../views/chart.js';
 import { fillHatted, measureHatted } from '../views/hats.js';
 
-const TITLE = 'Acceleration band of a robot joint under model uncertainty';
 const SIZE = { width: 960, height: 600 };
 const PIXEL_RATIO = 2;
 
@@ -15,20 +16,20 @@ const PIXEL_RATIO = 2;
 // dataset (the dashed line, the diamond), so print in grey still tells them
 // apart; part: the hidden part (hidden-parts.js) that takes the item with it.
 const LEGEND = [
-  { label: 'a_max', text: 'allowed band [a_min, a_max]', pointStyle: 'rect', part: 'band' },
-  { label: 'nominal a', text: 'nominal prediction a = a_des', pointStyle: 'line' },
-  { label: 'selected a', text: 'selected actual model', pointStyle: 'rectRot', part: 'selected' },
-  { label: 'band end', text: 'band ends at the current a_des', pointStyle: 'circle', part: 'band' },
+  { label: 'a_max', key: 'legend.band', pointStyle: 'rect', part: 'band' },
+  { label: 'nominal a', key: 'legend.nominal', pointStyle: 'line' },
+  { label: 'selected a', key: 'legend.selected', pointStyle: 'rectRot', part: 'selected' },
+  { label: 'band end', key: 'legend.marker', pointStyle: 'circle', part: 'band' },
 ];
 
 // Chart.js styles a point-style legend item like the dataset's points, which
 // have no dashes; the nominal line's dash comes from the dataset itself.
-const legendLabels = (shown) => (chart) => {
+const legendLabels = ({ shown, lang }) => (chart) => {
   const items = Legend.defaults.labels.generateLabels(chart);
-  return LEGEND.filter(({ part }) => !part || shown[part]).map(({ label, text, pointStyle }) => ({
+  return LEGEND.filter(({ part }) => !part || shown[part]).map(({ label, key, pointStyle }) => ({
     ...items.find((item) => item.text === label),
     lineDash: chart.data.datasets.find((set) => set.label === label).borderDash,
-    text,
+    text: plainText(translate(lang, key)),
     pointStyle,
   }));
 };
@@ -95,8 +96,8 @@ export function figurePng(holder, result, state) {
     devicePixelRatio: PIXEL_RATIO,
     layout: { padding: 16 },
     plugins: {
-      title: { display: true, text: TITLE, font: { size: 18, weight: '600' }, color: palette.text },
-      legend: { display: true, labels: { usePointStyle: true, generateLabels: legendLabels(result.shown), color: palette.text } },
+      title: { display: true, text: translate(result.lang, 'figure.title'), font: { size: 18, weight: '600' }, color: palette.text },
+      legend: { display: true, labels: { usePointStyle: true, generateLabels: legendLabels(result), color: palette.text } },
     },
   }, [paper, caseLines(captionLines(result, state), { size: 13, color: palette.text, paddingBottom: 8 })]);
   chart.resize(SIZE.width, SIZE.height);

@@ -3,6 +3,7 @@
 // carries. In certified mode the band and the bounds are the core's certified
 // ones and are printed outward; the selected model stays plain, since one
 // model's acceleration is a value, not a bound.
+import { translator } from './i18n.js';
 import { AccelInputError } from '../../api/index.mjs';
 import { NEAREST, outward } from '../views/format.js';
 import { modelOf } from './actual-model.js';
@@ -63,12 +64,11 @@ function certifiedParameters(params, typed) {
 // Numbers a box or a link gave that the state holds as their doubles: a
 // nonzero one that reads as 0 would silently drop out. Certified mode reads
 // the model's numbers as typed instead; the position and the sweep stay doubles.
-function roundedToZero(state) {
+function roundedToZero(state, t) {
   const asDoubles = NUMBER_KEYS.filter((key) => !(state.certified && PARAMETER_KEYS.includes(key)));
   return asDoubles.filter((key) => state.typed[key] !== undefined && roundsToZero(state.typed[key], state[key]))
     .map((key) => ({
-      message: `${state.typed[key]} rounds to 0, the nearest number the lab holds${PARAMETER_KEYS.includes(key)
-        ? '; Certified reads it as typed' : ''}.`,
+      message: t(PARAMETER_KEYS.includes(key) ? 'error.roundsToZeroCertified' : 'error.roundsToZero', { text: state.typed[key] }),
       keys: [key],
     }));
 }
@@ -84,14 +84,15 @@ function roundedToZero(state) {
 // certified sweep (milliseconds, the costliest call) is made once.
 export function evaluate(core, state) {
   const { certified } = state;
-  const mode = { certified, round: certified ? outward(core) : NEAREST, shown: shownParts(state.hide) };
+  const t = translator(state.lang);
+  const mode = { certified, round: certified ? outward(core, t) : NEAREST, shown: shownParts(state.hide), lang: state.lang };
   // An explicit value may be absent (null), but not half typed.
   const empty = [
     ...NUMBER_KEYS.filter((key) => !Number.isFinite(state[key])),
     ...ACTUAL_KEYS.filter((key) => Number.isNaN(state[key])),
   ];
-  const errors = empty.map((key) => ({ message: 'Enter a number.', keys: [key] }));
-  errors.push(...roundedToZero(state));
+  const errors = empty.map((key) => ({ message: t('error.enterNumber'), keys: [key] }));
+  errors.push(...roundedToZero(state, t));
   if (errors.length > 0) return { ...mode, errors };
 
   const params = pick(state, PARAMETER_KEYS);

@@ -9,39 +9,39 @@
 // an alert of its own. A hidden part is said to be hidden, so a reveal is
 // news too.
 import { fixedText, spoken } from './format.js';
-import { UNIT_SPOKEN } from '../state/quantities.js';
+import { translator } from '../state/i18n.js';
 
 const SETTLE_MS = 600;
 
 const say = (x) => spoken(fixedText(x, 3));
 
-const HIDDEN = 'hidden until you reveal it';
-
 // The result in parts, [subject, value], each compared with what was last said.
-function parts({ certified, round, bounds, actual, sweep, shown }) {
-  const unit = UNIT_SPOKEN.acceleration;
-  const range = certified ? 'certified acceleration range' : 'acceleration range';
-  if (!bounds) return { band: [range, 'none, while an input breaks a rule'] };
+function parts({ certified, round, bounds, actual, sweep, shown }, t) {
+  const unit = t('unit.acceleration');
+  const hidden = t('say.hidden');
+  const range = t(certified ? 'say.certifiedRange' : 'say.range');
+  if (!bounds) return { band: [range, t('say.noBand')] };
   const band = round.range(bounds.acceleration, bounds.ends?.acceleration, 3);
   const [lo, hi] = [spoken(band.lo), spoken(band.hi)];
   const worst = round.bound(bounds.worstError, bounds.ends?.worstError, 3).text;
-  const said = shown.readouts ? `${lo} to ${hi} ${unit}, worst error ${worst}` : `${lo} to ${hi} ${unit}`;
-  const selected = actual ? `${say(actual.acceleration)} ${unit}${actual.insideBox ? '' : ', outside the box'}` : 'none';
+  const said = t(shown.readouts ? 'say.bandWorst' : 'say.bandOnly', { lo, hi, unit, worst });
+  const selected = actual ? t(actual.insideBox ? 'say.selectedValue' : 'say.selectedOutside', { value: say(actual.acceleration), unit })
+    : t('say.none');
   return {
-    band: [range, shown.band ? said : HIDDEN],
-    selected: ['selected model', shown.selected ? selected : HIDDEN],
-    plot: ['plot', sweep ? `shows ${shown.band ? 'the band' : 'no band yet'}` : 'shows no band'],
+    band: [range, shown.band ? said : hidden],
+    selected: [t('say.selected'), shown.selected ? selected : hidden],
+    plot: [t('say.plot'), t(sweep ? (shown.band ? 'say.showsBand' : 'say.showsNoBandYet') : 'say.showsNoBand')],
   };
 }
 
 // What changed since said, each "now"; if nothing did, the band "still". A
-// subject changes too when certified mode is switched.
+// subject changes too when certified mode or the language is switched.
 const samePart = (a, b) => a?.[0] === b[0] && a?.[1] === b[1];
-function announcement(current, said) {
+function announcement(current, said, t) {
   const changed = Object.entries(current).filter(([name, part]) => !samePart(said[name], part))
-    .map(([, [subject, value]]) => `${subject} now ${value}`);
+    .map(([, [subject, value]]) => t('say.now', { subject, value }));
   const [subject, value] = current.band;
-  const text = changed.length ? changed.join('; ') : `${subject} still ${value}`;
+  const text = changed.length ? changed.join('; ') : t('say.still', { subject, value });
   return `${text.charAt(0).toUpperCase()}${text.slice(1)}.`;
 }
 
@@ -53,7 +53,8 @@ export function createAnnouncer(element) {
   let shown = null;
   return {
     render(result) {
-      const current = parts(result);
+      const t = translator(result.lang);
+      const current = parts(result, t);
       // A part just hidden takes the last announcement with it at once: it
       // may hold that part's numbers, and the next one waits for a pause.
       if (shown && !sameShown(shown, result.shown)) element.textContent = '';
@@ -65,7 +66,7 @@ export function createAnnouncer(element) {
       }
       clearTimeout(timer);
       timer = setTimeout(() => {
-        element.textContent = announcement(current, said);
+        element.textContent = announcement(current, said, t);
         said = current;
       }, SETTLE_MS);
     },

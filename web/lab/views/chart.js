@@ -12,6 +12,7 @@ import {
 import { caseSentence } from './case-text.js';
 import { hatNodes } from './hats.js';
 import { bandText, quantityText, rangeText, sixDecimals } from './format.js';
+import { translator } from '../state/i18n.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title);
@@ -172,7 +173,7 @@ function options({ plugins, ...extra }) {
       tooltip: {
         callbacks: {
           title: (items) => `a_des = ${quantityText(items[0].parsed.x, UNIT_TEXT.acceleration)}`,
-          label: (item) => `${item.dataset.label} = ${pointText(item)}`,
+          label: (item) => `${translator(languages.get(item.chart))(TIP_KEYS[item.dataset.label])} = ${pointText(item)}`,
         },
       },
       legend: { display: false },
@@ -182,55 +183,58 @@ function options({ plugins, ...extra }) {
   };
 }
 
-const bandName = (certified) => (certified ? 'the certified band' : 'the band');
+// The datasets' names in a tooltip.
+const TIP_KEYS = { 'band end': 'chart.tip.bandEnd', 'nominal a': 'chart.tip.nominal', 'selected a': 'chart.tip.selected',
+  a_max: 'chart.tip.aMax', a_min: 'chart.tip.aMin' };
+const languages = new WeakMap();
+
+const bandName = (t, certified) => t(certified ? 'chart.certifiedBand' : 'chart.band');
 
 // "the band is hidden until you reveal it", for what a lab holds back.
-function hiddenClause(names) {
-  const [verb, pronoun] = names.length > 1 ? ['are', 'them'] : ['is', 'it'];
-  return `${names.join(' and ')} ${verb} hidden until you reveal ${pronoun}`;
+function hiddenClause(t, names) {
+  return t(names.length > 1 ? 'chart.hiddenMany' : 'chart.hiddenOne', { names: names.join(` ${t('list.and')} `) });
 }
 
 // The plot in words: the case, then the band and the selected model at the
 // current request, as far as they are shown. Shown under the plot (what a
 // phone user reads while dragging, and a printout's record of the inputs),
 // read as the canvas's description, and the subtitle of an exported figure.
-export function captionLines({ certified, round, bounds, actual, sweep, shown }, state) {
-  if (!sweep) return ['No band while an input breaks a rule.'];
+export function captionLines({ certified, round, bounds, actual, sweep, shown, lang }, state) {
+  const t = translator(lang);
+  if (!sweep) return [t('chart.noBand')];
   const unit = UNIT_TEXT.acceleration;
   const said = [];
   if (shown.band) {
     const band = rangeText(bounds.acceleration, bounds.ends?.acceleration, unit, round);
-    said.push(`${bandName(certified)} is ${band.text}${band.enclosure ? ' ✓' : ''}`);
+    said.push(t('chart.bandIs', { band: bandName(t, certified), range: `${band.text}${band.enclosure ? ' ✓' : ''}` }));
   }
   if (actual && shown.selected) {
-    const outside = actual.insideBox ? '' : ' (outside the box)';
-    said.push(`the selected model${outside} gives ${quantityText(actual.acceleration, unit)}`);
+    const outside = actual.insideBox ? '' : t('chart.outside');
+    said.push(t('chart.selectedGives', { outside, value: quantityText(actual.acceleration, unit) }));
   }
-  const held = [!shown.band && bandName(certified), actual && !shown.selected && 'the selected model'].filter(Boolean);
-  let atRequest = `At a_des = ${quantityText(state.aDes, unit)}`;
-  if (said.length) atRequest += ` ${said.join(' and ')}`;
-  if (held.length) atRequest += `${said.length ? ';' : ':'} ${hiddenClause(held)}`;
+  const held = [!shown.band && bandName(t, certified), actual && !shown.selected && t('chart.selectedModel')].filter(Boolean);
+  let atRequest = t('chart.atRequest', { value: quantityText(state.aDes, unit) });
+  if (said.length) atRequest += ` ${said.join(` ${t('list.and')} `)}`;
+  if (held.length) atRequest += `${said.length ? ';' : t('chart.heldOnly')} ${hiddenClause(t, held)}`;
   return [`${caseSentence(state)}.`, `${atRequest}.`];
 }
 
 // The plot's shape in words, for its description: the band at both ends of
 // the sweep (the caption gives it at the current request) and the lines in it.
 // A model outside the box need not lie inside the band.
-export function shapeSentence({ certified, round, sweep, actual, shown }) {
+export function shapeSentence({ certified, round, sweep, actual, shown, lang }) {
   if (!sweep) return '';
+  const t = translator(lang);
   const unit = UNIT_TEXT.acceleration;
   const selected = Boolean(sweep.selected) && shown.selected;
   if (!shown.band) {
-    const lines = selected ? 'the nominal line (dashed) and the selected model (diamonds)' : 'the nominal line (dashed)';
-    return `The plot shows ${lines}; ${hiddenClause([bandName(certified)])}.`;
+    const lines = t(selected ? 'chart.linesBoth' : 'chart.linesNominal');
+    return t('chart.shapeHidden', { lines, hidden: hiddenClause(t, [bandName(t, certified)]) });
   }
-  const at = (i) => `${bandText(sweep.lo[i], sweep.hi[i], unit, round)} at a_des = ${quantityText(sweep.aDes[i], unit)}`;
-  let lines = 'The nominal line (dashed) lies inside it.';
-  if (selected && actual.insideBox) lines = 'The nominal line (dashed) and the selected model (diamonds) lie inside it.';
-  if (selected && !actual.insideBox) {
-    lines = 'The nominal line (dashed) lies inside it; the selected model (diamonds) lies outside the box, so it need not.';
-  }
-  return `Across the plot ${bandName(certified)} goes from ${at(0)} to ${at(sweep.aDes.length - 1)}. ${lines}`;
+  const at = (i) => t('chart.at', { band: bandText(sweep.lo[i], sweep.hi[i], unit, round), value: quantityText(sweep.aDes[i], unit) });
+  let lines = t('chart.insideNominal');
+  if (selected) lines = t(actual.insideBox ? 'chart.insideBoth' : 'chart.outsideSelected');
+  return t('chart.across', { band: bandName(t, certified), from: at(0), to: at(sweep.aDes.length - 1), lines });
 }
 
 // A chart of the lab's datasets in palette; extra adds to its options and
@@ -249,6 +253,10 @@ export function buildChart(canvas, palette, extra = {}, plugins = []) {
 export function plot(chart, result, state) {
   const { bounds, sweep, shown } = result;
   roundings.set(chart, result.round);
+  languages.set(chart, result.lang);
+  const t = translator(result.lang);
+  chart.options.scales.x.title.text = t('chart.x', { unit: UNIT_TEXT.acceleration });
+  chart.options.scales.y.title.text = t('chart.y', { unit: UNIT_TEXT.acceleration });
   const sets = chart.data.datasets;
   for (const set of sets) set.data = [];
   chart.options.plugins.requestLine.x = null;

@@ -6,17 +6,22 @@
 // follows instead.
 import { decimalsOf, fixedText, spoken } from './format.js';
 import { hatNodes } from './hats.js';
-import { QUANTITIES } from '../state/quantities.js';
+import { translator } from '../state/i18n.js';
+import { QUANTITIES, UNIT_SPOKEN } from '../state/quantities.js';
 import { fineStep, inputTarget, keyTarget } from './slider-steps.js';
 import { createControlMarkup } from './template.js';
 
 // "requested acceleration 1.00 radians per second squared": the value with
 // its step's decimals, or all of its own if it has more (a typed 0.123456).
-function valueText(spec, value) {
-  if (!Number.isFinite(value)) return `${spec.name}: not a number`;
+// t: the lab's words (the name and the unit said in its language).
+function valueText(key, value, t) {
+  const spec = QUANTITIES[key];
+  const name = t(`quantity.${key}`);
+  if (!Number.isFinite(value)) return t('quantity.notANumber', { name });
   const fixed = fixedText(value, decimalsOf(spec.step));
   const text = Number(fixed) === value ? fixed : String(value);
-  return [spec.name, spoken(text), spec.unit.spoken].filter(Boolean).join(' ');
+  const unit = Object.keys(UNIT_SPOKEN).find((kind) => UNIT_SPOKEN[kind] === spec.unit.spoken && spec.unit.spoken);
+  return [name, spoken(text), unit && t(`unit.${unit}`)].filter(Boolean).join(' ');
 }
 
 // The slider's range and where it starts from: the state's value, or the
@@ -119,7 +124,7 @@ function syncControl(control, state) {
     if (min < max) Object.assign(slider, { min: String(min), max: String(max) });
   }
   if (Number.isFinite(value)) slider.value = String(value);
-  slider.setAttribute('aria-valuetext', valueText(spec, value));
+  slider.setAttribute('aria-valuetext', valueText(control.key, value, translator(state.lang)));
 }
 
 // idFor makes the lab's ids, so two labs' controls never share one.

@@ -49,7 +49,8 @@ export const NEAREST = Object.freeze({
   band: (lo, hi, decimals) => [fixedText(lo, decimals), fixedText(hi, decimals)],
 });
 
-export function outward(core) {
+// t words the upper bound ("at most 0.625001").
+export function outward(core, t) {
   const enclosure = (interval, decimals) => core.formatEnclosure(interval, decimals);
   const value = (interval, decimals) => {
     const text = enclosure(interval, decimals);
@@ -66,7 +67,7 @@ export function outward(core) {
     },
     bound(x, ends, decimals) {
       const text = value(ends, decimals);
-      return text.enclosure ? text : shown(`at most ${enclosure([x, x], decimals).hi}`);
+      return text.enclosure ? text : shown(t('readouts.atMost', { value: enclosure([x, x], decimals).hi }));
     },
     band(lo, hi, decimals) {
       const text = enclosure([lo, hi], decimals);

@@ -2,6 +2,7 @@
 // range it leaves ("J = 0.1 is below J_min = 0.8"). Whether it is inside is
 // the core's answer (actual().inside, model_response's inside_box); the
 // words only name the side it lies on.
+import { translator } from '../state/i18n.js';
 import { trimmedDecimals } from './format.js';
 
 const RANGES = [
@@ -18,14 +19,15 @@ function pairTexts(value, end) {
 }
 
 // One phrase for each range the model lies outside; box is bounds().box.
-export function outsidePhrases(model, actual, box) {
+// t words them (English, as in the CSV and the lesson, by default).
+export function outsidePhrases(model, actual, box, t = translator('en')) {
   return RANGES.filter(({ range }) => !actual.inside[range]).map(({ range, component, symbol, ends }) => {
     const value = model[component];
     const [lo, hi] = box[range];
     const below = value < lo;
     const [valueText, endText] = pairTexts(value, below ? lo : hi);
-    return `${symbol} = ${valueText} is ${below ? 'below' : 'above'} ${below ? ends[0] : ends[1]} = ${endText}`;
+    return t(below ? 'box.below' : 'box.above', { symbol, value: valueText, end: below ? ends[0] : ends[1], endValue: endText });
   });
 }
 
-export const boxPhrases = (model, actual, box) => (actual.insideBox ? ['inside the box'] : outsidePhrases(model, actual, box));
+export const boxPhrases = (model, actual, box, t) => (actual.insideBox ? [t('box.inside')] : outsidePhrases(model, actual, box, t));

@@ -8,10 +8,10 @@
 // A certified band's ends are printed outward: the table is where a reader
 // finds each point's enclosure, and the caption says so. A hidden part
 // (hidden-parts.js) has no column.
+import { translator } from '../state/i18n.js';
 import { sixDecimals } from './format.js';
 
 const SETTLE_MS = 600;
-const bandWordsFor = (certified) => (certified ? 'the certified band (each end rounded outward)' : 'the band');
 
 // Each group of columns: its headings ([base, subscript] each), the part it
 // belongs to, and its cells' texts at row i (a band point's two ends
@@ -19,23 +19,24 @@ const bandWordsFor = (certified) => (certified ? 'the certified band (each end r
 const COLUMNS = [
   { headings: [['a', 'des']], texts: ({ sweep }, i) => [sixDecimals(sweep.aDes[i])] },
   { headings: [['a', 'min'], ['a', 'max']], part: 'band', texts: ({ sweep, round }, i) => round.band(sweep.lo[i], sweep.hi[i], 6) },
-  { headings: [['selected a', '']], part: 'selected', texts: ({ sweep }, i) => [sweep.selected ? sixDecimals(sweep.selected[i]) : '—'] },
+  { headings: [['data.selectedHeading', '']], part: 'selected', texts: ({ sweep }, i) => [sweep.selected ? sixDecimals(sweep.selected[i]) : '—'] },
 ];
 
 const columnsFor = ({ shown }) => COLUMNS.filter(({ part }) => !part || shown[part]);
 
 // What the caption says the table holds.
-function contentsWords({ certified, shown }) {
-  const words = [shown.band && bandWordsFor(certified), shown.selected && 'the selected model'].filter(Boolean);
-  return words.length ? words.join(' and ') : 'the requests only, the rest hidden until you reveal it';
+function contentsWords({ certified, shown }, t) {
+  const words = [shown.band && t(certified ? 'data.certifiedBand' : 'data.band'), shown.selected && t('data.selected')].filter(Boolean);
+  return words.length ? words.join(` ${t('list.and')} `) : t('data.requestsOnly');
 }
 
-function headingRow(columns) {
+// A heading's base is a symbol, or a message key (data.*).
+function headingRow(columns, t) {
   const tr = document.createElement('tr');
   for (const [base, subscript] of columns.flatMap(({ headings }) => headings)) {
     const th = document.createElement('th');
     th.scope = 'col';
-    th.append(base);
+    th.append(base.startsWith('data.') ? t(base) : base);
     if (subscript) th.append(Object.assign(document.createElement('sub'), { textContent: subscript }));
     tr.append(th);
   }
@@ -53,6 +54,8 @@ export function createPlotTable({ toggle, region, bandWords }) {
   const body = region.querySelector('tbody');
   const rows = [];
   let latest = {};
+  let t = translator('en');
+  let headingsLang = null;
   let columns = [];
   let timer = null;
   let filled = false;
@@ -64,9 +67,10 @@ export function createPlotTable({ toggle, region, bandWords }) {
     filled = true;
     const wanted = columnsFor(latest);
     // Another set of columns: every row is built again.
-    if (otherColumns(wanted)) {
+    if (otherColumns(wanted) || headingsLang !== latest.lang) {
       columns = wanted;
-      head.replaceChildren(headingRow(columns));
+      headingsLang = latest.lang;
+      head.replaceChildren(headingRow(columns, t));
       rows.splice(0).forEach((row) => row.remove());
     }
     const count = latest.sweep ? latest.sweep.aDes.length : 0;
@@ -85,7 +89,7 @@ export function createPlotTable({ toggle, region, bandWords }) {
     // Out of sight it must not be a Tab stop.
     if (visible) region.tabIndex = 0;
     else region.removeAttribute('tabindex');
-    toggle.textContent = visible ? 'Hide data' : 'Show data';
+    toggle.textContent = t(visible ? 'data.hide' : 'data.show');
     if (visible) fill();
   }
   toggle.addEventListener('click', () => show(!shown()));
@@ -95,7 +99,9 @@ export function createPlotTable({ toggle, region, bandWords }) {
     // The lab as it opens is filled at once.
     render(result) {
       latest = result;
-      bandWords.textContent = contentsWords(result);
+      t = translator(result.lang);
+      toggle.textContent = t(shown() ? 'data.hide' : 'data.show');
+      bandWords.textContent = contentsWords(result, t);
       clearTimeout(timer);
       // A part hidden (or shown) changes the columns: filled at once, so no
       // hidden number waits in the table for the input to pause.

@@ -7,17 +7,14 @@
 // hover and focus; otherwise the enclosure itself, rounded outward. A note
 // says what that means. A hidden group (data-shows names its part,
 // hidden-parts.js) is emptied and hidden, not filled.
+import { translator } from '../state/i18n.js';
 import { QUANTITIES, UNIT_TEXT } from '../state/quantities.js';
 import { quantityText, rangeText, valueText, withUnit } from './format.js';
 import { boxPhrases } from './model-text.js';
 import { showNote } from './note.js';
 
-const CERTIFIED_NOTE = 'Certified: a value marked ✓ is the exact value for the numbers as typed, to the digits shown; '
-  + 'hover over or focus a ✓ for the interval that encloses it. A value in brackets is an interval rounded outward, '
-  + 'which contains the exact value. The data table and the CSV give the band’s enclosures.';
-// The core could not make every end the nearest double (bounds.tightest).
-const WIDER_NOTE = 'Here some ends are wider than the nearest doubles, as an input or a result is extremely large or '
-  + 'small; they still contain the exact value.';
+// The notes' words are readouts.certifiedNote, and readouts.widerNote when
+// the core could not make every end the nearest double (bounds.tightest).
 
 // "a_des", "r_J", "Ĵ": a quantity's symbol in plain text.
 const symbolText = (key) => QUANTITIES[key].symbol.filter(Boolean).join('_');
@@ -25,41 +22,40 @@ const symbolText = (key) => QUANTITIES[key].symbol.filter(Boolean).join('_');
 // The entries whose typed text is another number than the double the lab
 // holds for it (typed-numbers.js), named so the student sees which numbers
 // the certified values are for.
-function asTypedNote(asTyped) {
+function asTypedNote(asTyped, t) {
   if (asTyped.length === 0) return '';
-  const entries = asTyped.map(({ key, text, value }) => `${symbolText(key)} = ${text} (as a double, ${value})`);
-  return `Read exactly as typed: ${entries.join(', ')}.`;
+  const entries = asTyped.map(({ key, text, value }) => t('readouts.asTypedEntry', { symbol: symbolText(key), text, value }));
+  return t('readouts.asTyped', { entries: entries.join(', ') });
 }
 
-// A certified end whose exact value is beyond the doubles is an infinity, drawn at the plot's edge (chart.js).
-const BEYOND_NOTE = 'Where the band meets the top or bottom of the plot, its exact end is beyond the largest double '
-  + '(about 1.8e308), so its certified end is infinite.';
+// readouts.beyondNote: a certified end whose exact value is beyond the
+// doubles is an infinity, drawn at the plot's edge (chart.js).
 const reachesInfinity = (sweep) => Boolean(sweep) && [sweep.lo, sweep.hi].some((ends) => ends.some((x) => !Number.isFinite(x)));
 
-function certifiedNote({ certified, bounds, sweep, asTyped = [] }) {
+function certifiedNote({ certified, bounds, sweep, asTyped = [] }, t) {
   if (!certified) return '';
-  return [CERTIFIED_NOTE, bounds && !bounds.tightest ? WIDER_NOTE : '', reachesInfinity(sweep) ? BEYOND_NOTE : '',
-    asTypedNote(asTyped)].filter(Boolean).join(' ');
+  return [t('readouts.certifiedNote'), bounds && !bounds.tightest ? t('readouts.widerNote') : '',
+    reachesInfinity(sweep) ? t('readouts.beyondNote') : '', asTypedNote(asTyped, t)].filter(Boolean).join(' ');
 }
 
 const UNAVAILABLE = '—';
 
 // The certified mark after a value whose digits are certain: a focusable
 // image named by its enclosure, which the stylesheet shows on hover and focus.
-function certifiedMark(enclosure) {
+function certifiedMark(enclosure, t) {
   const mark = document.createElement('span');
   mark.className = 'certified-mark';
   mark.tabIndex = 0;
   mark.setAttribute('role', 'img');
-  mark.setAttribute('aria-label', `certified; the exact value lies in ${enclosure}`);
+  mark.setAttribute('aria-label', t('readouts.mark', { enclosure }));
   mark.dataset.enclosure = enclosure;
   return mark;
 }
 
 // shown: { text, enclosure } (format.js); values: a number, or its [lo, hi].
-function show(element, { text, enclosure }, values) {
+function show(element, { text, enclosure }, values, t) {
   element.textContent = text;
-  if (enclosure) element.append(certifiedMark(enclosure));
+  if (enclosure) element.append(certifiedMark(enclosure, t));
   element.dataset.value = [values].flat().map(String).join(',');
 }
 
@@ -88,22 +84,25 @@ function quotientNode({ numerator, inertia }) {
   return node;
 }
 
-function extremesSentence(candidates) {
+function extremesSentence(candidates, t) {
   const parts = [];
   for (const [end, flag] of [['min', 'attainsMin'], ['max', 'attainsMax']]) {
     const sub = document.createElement('sub');
     sub.textContent = end;
     const attaining = candidates.filter((candidate) => candidate[flag]);
-    parts.push(parts.length ? '; a' : 'a', sub, ' from ');
+    parts.push(parts.length ? '; a' : 'a', sub, ` ${t('readouts.from')} `);
     // A collapsed box ties all four; naming each would bury the point.
-    if (attaining.length === candidates.length) parts.push('all four');
-    else attaining.forEach((candidate, index) => parts.push(index ? ' and ' : '', quotientNode(candidate)));
+    if (attaining.length === candidates.length) parts.push(t('readouts.allFour'));
+    else attaining.forEach((candidate, index) => parts.push(index ? ` ${t('list.and')} ` : '', quotientNode(candidate)));
   }
   parts.push('.');
   return parts;
 }
 
 export function createReadouts(root) {
+  // The words of the result being shown (its language).
+  let t = translator('en');
+  const put = (element, text, values) => show(element, text, values, t);
   const readout = (name) => root.querySelector(`[data-readout="${name}"]`);
   const named = ['torque', 'numerator', 'acceleration', 'worst-error', 'selected-j', 'selected-b', 'selected-d',
     'selected-acceleration', 'selected-error', 'selected-inside'];
@@ -118,11 +117,11 @@ export function createReadouts(root) {
 
   function renderBounds(bounds, { round }) {
     const { acceleration, torque } = UNIT_TEXT;
-    show(elements.torque, valueText(bounds.torque, torque, round), bounds.torque);
-    show(elements.numerator, rangeText(bounds.numerator, bounds.ends?.numerator, torque, round), bounds.numerator);
-    show(elements.acceleration, rangeText(bounds.acceleration, bounds.ends?.acceleration, acceleration, round),
+    put(elements.torque, valueText(bounds.torque, torque, round), bounds.torque);
+    put(elements.numerator, rangeText(bounds.numerator, bounds.ends?.numerator, torque, round), bounds.numerator);
+    put(elements.acceleration, rangeText(bounds.acceleration, bounds.ends?.acceleration, acceleration, round),
       bounds.acceleration);
-    show(elements['worst-error'], worstErrorText(bounds, acceleration, round), bounds.worstError);
+    put(elements['worst-error'], worstErrorText(bounds, acceleration, round), bounds.worstError);
   }
 
   function renderCandidates(bounds, { round }) {
@@ -130,7 +129,7 @@ export function createReadouts(root) {
       const [numerator, inertia] = cell.dataset.candidate.split('-');
       const candidate = bounds.candidates.find((c) => c.numerator === numerator && c.inertia === inertia);
       const attains = [candidate.attainsMin && 'min', candidate.attainsMax && 'max'].filter(Boolean);
-      show(cell, valueText(candidate.acceleration, '', round), candidate.acceleration);
+      put(cell, valueText(candidate.acceleration, '', round), candidate.acceleration);
       cell.dataset.attains = attains.join(' ');
     }
     // Plain, the box's ends; certified, each end's own enclosure.
@@ -138,23 +137,23 @@ export function createReadouts(root) {
       const [range, end] = element.dataset.boxEnd.split('-');
       const index = end === 'min' ? 0 : 1;
       const value = bounds.box[range][index];
-      show(element, valueText(bounds.ends ? bounds.ends[range][index] : value, '', round), value);
+      put(element, valueText(bounds.ends ? bounds.ends[range][index] : value, '', round), value);
     }
-    extremes.replaceChildren(...extremesSentence(bounds.candidates));
+    extremes.replaceChildren(...extremesSentence(bounds.candidates, t));
   }
 
   // The selected model: its J, B and d as the core gave or was given them,
   // and, if the core accepted it, its acceleration and whether it is in the box.
   function renderSelected({ bounds, model, actual }) {
-    show(elements['selected-j'], plainText(model.j, UNIT_TEXT.inertia), model.j);
-    show(elements['selected-b'], plainText(model.b, UNIT_TEXT.damping), model.b);
-    show(elements['selected-d'], plainText(model.d, UNIT_TEXT.torque), model.d);
+    put(elements['selected-j'], plainText(model.j, UNIT_TEXT.inertia), model.j);
+    put(elements['selected-b'], plainText(model.b, UNIT_TEXT.damping), model.b);
+    put(elements['selected-d'], plainText(model.d, UNIT_TEXT.torque), model.d);
     if (!actual) return;
-    show(elements['selected-acceleration'], plainText(actual.acceleration, UNIT_TEXT.acceleration), actual.acceleration);
-    show(elements['selected-error'], plainText(actual.error, UNIT_TEXT.acceleration), actual.error);
+    put(elements['selected-acceleration'], plainText(actual.acceleration, UNIT_TEXT.acceleration), actual.acceleration);
+    put(elements['selected-error'], plainText(actual.error, UNIT_TEXT.acceleration), actual.error);
     // One line for each range the model leaves; the text reads "...; ...".
-    const phrases = boxPhrases(model, actual, bounds.box);
-    show(elements['selected-inside'], { text: '', enclosure: null }, actual.insideBox);
+    const phrases = boxPhrases(model, actual, bounds.box, t);
+    put(elements['selected-inside'], { text: '', enclosure: null }, actual.insideBox);
     elements['selected-inside'].append(...phrases.map((phrase, i) => Object.assign(document.createElement('span'), {
       textContent: i < phrases.length - 1 ? `${phrase}; ` : phrase,
     })));
@@ -164,6 +163,7 @@ export function createReadouts(root) {
   return {
     render(result) {
       const { bounds, model, shown } = result;
+      t = translator(result.lang);
       [...Object.values(elements), ...cells, ...boxEnds].forEach(clear);
       cells.forEach((cell) => delete cell.dataset.attains);
       extremes.textContent = '';
@@ -171,7 +171,7 @@ export function createReadouts(root) {
       for (const group of groups) group.hidden = !shown[group.dataset.shows];
       allHidden.hidden = groups.some((group) => !group.hidden);
       root.classList.toggle('is-certified', result.certified);
-      showNote(note, shown.readouts ? certifiedNote(result) : '');
+      showNote(note, shown.readouts ? certifiedNote(result, t) : '');
       if (bounds && shown.readouts) renderBounds(bounds, result);
       if (bounds && shown.candidates) renderCandidates(bounds, result);
       if (model && shown.selected) renderSelected(result);
