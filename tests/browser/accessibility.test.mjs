@@ -208,7 +208,21 @@ async function keyboardWalk(page) {
       await page.keyboard.press('Space');
       const { preset, ...reset } = await state(page);
       assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, actualJ: null, actualB: null,
-        actualD: null, certified: false, hide: [] });
+        actualD: null, certified: false, hide: [], lock: [], lang: 'en' });
+    } else if (stop.tag === 'SELECT') {
+      // The language menu: its own tests switch it (i18n.test.mjs).
+      assert.equal(stop.id, 'lab-language');
+    } else if (stop.text === 'Fullscreen') {
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(() => document.fullscreenElement?.matches('.accel-lab'));
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(() => document.fullscreenElement === null);
+    } else if (stop.text === 'Share and embed…') {
+      // The dialog takes focus, and gives it back when Esc closes it.
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(() => document.activeElement.closest('dialog[open]'));
+      await page.keyboard.press('Escape');
+      await page.waitForFunction(() => document.activeElement.dataset.action === 'share' && !document.querySelector('dialog'));
     } else if (stop.text === 'Copy link') {
       await page.keyboard.press('Enter');
       await page.getByText('Link copied.').waitFor();
@@ -236,7 +250,7 @@ test('the keyboard alone reaches and operates every control, in reading order', 
   // Every focusable element of the lab, in document order; radios are one stop
   // (the walk moves to the next with the arrows), the link field shows only
   // when the clipboard is blocked and the Reveal button while a part is hidden.
-  const expected = await page.evaluate(`[...document.querySelectorAll('.accel-lab :is(input, button, summary, [tabindex="0"])')]
+  const expected = await page.evaluate(`[...document.querySelectorAll('.accel-lab :is(input, select, button, summary, [tabindex="0"])')]
     .filter((element) => !element.closest('[hidden]') && !(element.type === 'radio' && !['0', '1'].includes(element.value)))
     .map(${NAME_OF})`);
   assert.deepEqual(stops.map((stop) => stop.name), expected);

@@ -148,6 +148,9 @@ export async function openEmbed(lab, host, query, { width, height, fit = false, 
   return { page, frame };
 }
 
+// The frame of the iframe selector names in page (a page or a frame).
+export const contentFrame = (page, selector) => engine.contentFrame(page, selector);
+
 // Screenshots for a person to look at (not committed); Firefox's and WebKit's
 // in a folder of their own.
 export const SCREENSHOTS = fileURLToPath(new URL(`../../build/screenshots/${ENGINE === 'chromium' ? '' : `${ENGINE}/`}`, import.meta.url));

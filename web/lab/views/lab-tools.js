@@ -13,6 +13,7 @@ const element = (tag, properties = {}, children = []) => {
 // bar: the empty tools part; lab: { idFor, root, embed, setLanguage(lang) }.
 export function createLabTools(bar, { idFor, root, embed, setLanguage }) {
   let t = null;
+  let shownLang = null;
   const words = (key) => t(key);
   const select = element('select', { id: idFor('language') });
   for (const [code, { name }] of Object.entries(LANGUAGES)) select.append(element('option', { value: code, lang: code, textContent: name }));
@@ -29,10 +30,10 @@ export function createLabTools(bar, { idFor, root, embed, setLanguage }) {
   return {
     // t: the lab's words now; fullLink: the full lab's address for this case.
     render(lang, translate, fullLink) {
-      const changed = t === null || select.value !== lang;
       t = translate;
       if (fullLab) fullLab.href = fullLink;
-      if (!changed) return;
+      if (lang === shownLang) return;
+      shownLang = lang;
       select.value = lang;
       bar.setAttribute('aria-label', t('tools.label'));
       label.textContent = t('tools.language');

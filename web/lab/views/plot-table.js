@@ -105,7 +105,7 @@ export function createPlotTable({ toggle, region, bandWords }) {
       clearTimeout(timer);
       // A part hidden (or shown) changes the columns: filled at once, so no
       // hidden number waits in the table for the input to pause.
-      if (!filled || shown() || otherColumns(columnsFor(result))) fill();
+      if (!filled || shown() || otherColumns(columnsFor(result)) || headingsLang !== result.lang) fill();
       else timer = setTimeout(fill, SETTLE_MS);
     },
     destroy() {

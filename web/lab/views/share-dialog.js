@@ -37,11 +37,14 @@ function nameWords(t, name) {
   return symbol ? `${symbol}: ${t(`quantity.${name}`)}` : t(`quantity.${name}`);
 }
 
-// The iframe snippet for link at width x height.
+// The iframe snippet for link at width x height. The size is in the width
+// and height attributes, which an LMS's sanitizer keeps and a host's CSP
+// does not block (an inline style may be either); the style only drops the
+// border.
 export function iframeSnippet(link, { width, height, title }) {
   const escaped = link.replaceAll('&', '&amp;').replaceAll('"', '&quot;');
-  return `<iframe src="${escaped}"\n        title="${title}" allow="fullscreen; clipboard-write" allowfullscreen\n`
-    + `        style="display: block; width: ${width}px; max-width: 100%; height: ${height}px; border: 0"></iframe>`;
+  return `<iframe src="${escaped}"\n        title="${title}" width="${width}" height="${height}"\n`
+    + '        allow="fullscreen; clipboard-write" allowfullscreen style="border: 0"></iframe>';
 }
 
 // An element's markup; a call, so the bundle holds no literal script tag
@@ -203,14 +206,16 @@ export function createShareDialog(opener, lab) {
       const link = embedLink();
       outputs.link.text.value = link;
       outputs.mount.text.value = mountSnippet(link, new URL('./', base));
-      if (frame.getAttribute('src') === link && height !== null) return;
+      // The same embed at the same width is measured already.
+      if (frame.getAttribute('src') === link && frame.style.width === `${choice.width}px` && height !== null) return;
       dialog.dataset.measuring = 'true';
       outputs.iframe.copy.disabled = true;
       measured.textContent = t('share.measuring');
       height = null;
       frame.style.width = `${choice.width}px`;
       frame.style.height = '300px';
-      frame.src = link;
+      // A new width alone lays the same embed out again, and it reports its new height.
+      if (frame.getAttribute('src') !== link) frame.src = link;
       scale();
     }
     dialog.addEventListener('change', update);
