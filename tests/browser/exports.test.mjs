@@ -82,7 +82,7 @@ test('no band, no download', async () => {
   await page.close();
 });
 
-test('printing keeps the chart and the readouts, on the paper\'s width, in the light palette', async () => {
+test('printing keeps the chart, the readouts and the questions, on the paper\'s width, in the light palette', async () => {
   // About A4's printable width at 96 dpi; a reader in dark mode.
   const page = await openLab(lab, '', { viewport: { width: 720, height: 1000 }, colorScheme: 'dark' });
   await page.emulateMedia({ media: 'print' });
@@ -91,11 +91,15 @@ test('printing keeps the chart and the readouts, on the paper\'s width, in the l
       .map((selector) => [selector, getComputedStyle(document.querySelector(selector)).display !== 'none']),
   ));
   assert.deepEqual(shown, {
-    '.presets': false, '.controls': false, '.actions': false, '.lesson': false, '.plot-data': false, '.lede': false,
+    '.presets': false, '.controls': false, '.actions': false, '.lesson': true, '.plot-data': false, '.lede': false,
     '.figure': true, '.readouts': true, canvas: true, '.plot-caption': true,
   });
   const canvas = await page.$eval('canvas', (element) => element.getBoundingClientRect().right);
   assert.ok(canvas <= 720, `canvas ends at ${canvas}`);
+  // A handout: the plot at least 9 cm tall (96 px an inch), the questions with a line to answer on each.
+  const plotHeight = await page.$eval('canvas', (element) => element.getBoundingClientRect().height);
+  assert.ok(plotHeight >= (9 / 2.54) * 96 - 0.5, `the plot is ${plotHeight} px tall`);
+  assert.equal(await page.$$eval('.lesson .try li', (items) => items.filter((item) => getComputedStyle(item, '::after').borderBottomStyle === 'solid').length), 4);
   await page.screenshot({ path: `${SCREENSHOTS}print.png`, fullPage: true });
   // Drawn at three times the pixel density while printing, then back.
   const density = () => page.$eval('canvas', (element) => element.width / element.getBoundingClientRect().width);

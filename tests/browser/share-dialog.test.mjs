@@ -19,8 +19,8 @@ let bare;
 function startBareHost(labOrigin) {
   let body = '';
   const server = createServer((request, response) => {
-    response.writeHead(200, { 'Content-Type': 'text/html', 'Content-Security-Policy': `default-src 'none'; style-src 'unsafe-inline'; frame-src ${labOrigin}` });
-    response.end(`<!doctype html><html lang="en"><head><title>Course page</title></head><body style="margin: 0">${body}</body></html>`);
+    response.writeHead(200, { 'Content-Type': 'text/html', 'Content-Security-Policy': `default-src 'none'; style-src 'unsafe-inline'; img-src data:; frame-src ${labOrigin}` });
+    response.end(`<!doctype html><html lang="en"><head><title>Course page</title><link rel="icon" href="data:,"></head><body style="margin: 0">${body}</body></html>`);
   });
   return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve({
     url: `http://127.0.0.1:${server.address().port}/`,
@@ -243,7 +243,8 @@ test('the language menu switches every word at run time and keeps the state; no 
   const words = await pageWords(page);
   const left = englishRuns(LANGUAGES.de.messages).filter((run) => words.includes(run));
   assert.deepEqual([...new Set(left)], []);
-  assert.match(await page.url(), /lang=de/);
+  // The address keeps the language, once the input has paused.
+  await page.waitForFunction(() => location.search.includes('lang=de'));
   if (SCREENSHOTS) await page.screenshot({ path: `${SCREENSHOTS}lab-de.png`, fullPage: true });
   // And back, the numbers as they were.
   await page.evaluate(() => window.accelLab.setState({ lang: 'en' }));

@@ -43,13 +43,15 @@ function nameWords(t, name) {
 // border.
 export function iframeSnippet(link, { width, height, title }) {
   const escaped = link.replaceAll('&', '&amp;').replaceAll('"', '&quot;');
-  return `<iframe src="${escaped}"\n        title="${title}" width="${width}" height="${height}"\n`
+  return `<iframe${attribute('src', escaped)}\n        title="${title}" width="${width}" height="${height}"\n`
     + '        allow="fullscreen; clipboard-write" allowfullscreen style="border: 0"></iframe>';
 }
 
-// An element's markup; a call, so the bundle holds no literal script tag
-// (the single file inlines the bundle in one).
+// An element's markup and an attribute's, by calls: the single file inlines
+// the bundle in a script tag and holds no address of a file beside it, so
+// the bundle may hold no literal script tag, src= or href=.
 const markup = (tag, attributes, body) => `<${tag}${attributes}>${body}</${tag}>`;
+const attribute = (name, value) => ` ${name}="${value}"`;
 
 // The mount-API snippet: the same options as the link, as values.
 export function mountSnippet(link, bundleBase) {
@@ -57,7 +59,7 @@ export function mountSnippet(link, bundleBase) {
   const json = JSON.stringify(options, null, 2).replaceAll('\n', '\n  ');
   const code = `\n  import { mountLab } from '${new URL('accel-lab.js', bundleBase).href}';\n`
     + `  const lab = await mountLab(document.getElementById('accel-lab'), ${json});\n`;
-  return `<link rel="stylesheet" href="${new URL('lab.css', bundleBase).href}">\n${markup('div', ' id="accel-lab"', '')}\n`
+  return `<link rel="stylesheet"${attribute('href', new URL('lab.css', bundleBase).href)}>\n${markup('div', ' id="accel-lab"', '')}\n`
     + markup('script', ' type="module"', code);
 }
 
