@@ -131,7 +131,7 @@ test('the iframe snippet fits its content at 360, 720 and 1200 px on a host page
     const height = Number(snippet.match(/height="(\d+)"/)[1]);
     assert.match(snippet, new RegExp(`width="${width}"`));
     assert.match(snippet, /allow="fullscreen; clipboard-write"/);
-    const host = await watchedPage(both.lab.browser, (url) => url.startsWith(both.lab.url) || url.startsWith(bare.url),
+    const host = await watchedPage(both.lab.browser, (url) => url === 'data:,' || url.startsWith(both.lab.url) || url.startsWith(bare.url),
       { viewport: { width: width + 40, height: 1000 } });
     await host.goto(bare.holding(snippet));
     const frame = await contentFrame(host, 'iframe');
