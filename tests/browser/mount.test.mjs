@@ -123,7 +123,7 @@ test('the handle: getState, setState, on("change"), link, destroy, and labs that
     'TypeError: unknown state key rj',
     'TypeError: rJ must be a number, got string',
     'TypeError: unknown preset nope',
-    "TypeError: unknown lab event click; there are only 'change' and 'reveal'",
+    'TypeError: unknown lab event click; there are only change, reveal, preset, certified',
     'TypeError: a lab with id a is already mounted',
     'TypeError: unknown controls name x',
     'TypeError: embed must be a boolean, got string',

@@ -230,22 +230,24 @@ function englishRuns(other) {
 test('the language menu switches every word at run time and keeps the state; no English is left', EVERY_ENGINE, async () => {
   const page = await openLab(both.lab, '?preset=negative-acceleration&hide=candidates&lock=rJ');
   const before = await state(page);
-  await page.evaluate(() => {
-    const menu = document.getElementById('lab-language');
-    menu.value = 'de';
-    menu.dispatchEvent(new Event('change', { bubbles: true }));
-  });
-  await page.waitForFunction(() => document.documentElement.lang === 'de');
-  assert.deepEqual(await state(page), { ...before, lang: 'de' });
-  assert.equal(await page.textContent('[data-preset="negative-acceleration"]'), 'Negative Beschleunigung');
-  assert.equal(await page.getAttribute('#lab-aDes-slider', 'aria-valuetext'), 'angeforderte Beschleunigung -1.00 Radiant pro Quadratsekunde'
-    .replace('-1.00', 'minus 1.00'));
-  const words = await pageWords(page);
-  const left = englishRuns(LANGUAGES.de.messages).filter((run) => words.includes(run));
-  assert.deepEqual([...new Set(left)], []);
-  // The address keeps the language, once the input has paused.
-  await page.waitForFunction(() => location.search.includes('lang=de'));
-  if (SCREENSHOTS) await page.screenshot({ path: `${SCREENSHOTS}lab-de.png`, fullPage: true });
+  for (const lang of Object.keys(LANGUAGES).filter((code) => code !== 'en')) {
+    const t = (key) => LANGUAGES[lang].messages[key];
+    await page.evaluate((code) => {
+      const menu = document.getElementById('lab-language');
+      menu.value = code;
+      menu.dispatchEvent(new Event('change', { bubbles: true }));
+    }, lang);
+    await page.waitForFunction((code) => document.documentElement.lang === code, lang);
+    assert.deepEqual(await state(page), { ...before, lang });
+    assert.equal(await page.textContent('[data-preset="negative-acceleration"]'), t('preset.negative-acceleration'));
+    assert.equal(await page.getAttribute('#lab-aDes-slider', 'aria-valuetext'), `${t('quantity.aDes')} minus 1.00 ${t('unit.acceleration')}`);
+    const words = await pageWords(page);
+    const left = englishRuns(LANGUAGES[lang].messages).filter((run) => words.includes(run));
+    assert.deepEqual([...new Set(left)], [], lang);
+    // The address keeps the language, once the input has paused.
+    await page.waitForFunction((code) => location.search.includes(`lang=${code}`), lang);
+    if (SCREENSHOTS) await page.screenshot({ path: `${SCREENSHOTS}lab-${lang}.png`, fullPage: true });
+  }
   // And back, the numbers as they were.
   await page.evaluate(() => window.accelLab.setState({ lang: 'en' }));
   await page.waitForFunction(() => document.documentElement.lang === 'en');

@@ -21,9 +21,11 @@ test('every catalogue has English keys, placeholders and slots, and no empty mes
       if (key !== 'chart.heldOnly') assert.ok(text.trim().length > 0, `${code} ${key} is empty`);
     }
   }
-  // German words its keys' marks as English does, except key names of its own keyboard.
-  for (const key of Object.keys(en).filter((name) => !name.startsWith('help.'))) {
-    assert.equal(marks(LANGUAGES.de.messages[key]), marks(en[key]), `de ${key}`);
+  // Each words its keys' marks as English does, except the names of its own keyboard's keys.
+  for (const [code, { messages }] of Object.entries(LANGUAGES)) {
+    for (const key of Object.keys(en).filter((name) => !name.startsWith('help.'))) {
+      assert.equal(marks(messages[key]), marks(en[key]), `${code} ${key}`);
+    }
   }
 });
 

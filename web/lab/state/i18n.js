@@ -7,9 +7,11 @@
 // {{name}} a value put in, _{x} a subscript, [[x]] a key (rich-text.js).
 import de from '../i18n/de.js';
 import en from '../i18n/en.js';
+import es from '../i18n/es.js';
 
 export const LANGUAGES = Object.freeze({
   en: Object.freeze({ name: 'English', messages: en }),
+  es: Object.freeze({ name: 'Español', messages: es }),
   de: Object.freeze({ name: 'Deutsch', messages: de }),
 });
 export const LANGUAGE_CODES = Object.freeze(Object.keys(LANGUAGES));
