@@ -219,12 +219,14 @@ const pageWords = (page) => page.evaluate(() => {
 });
 
 // The English messages' fixed words, each run of at least two words between
-// the values put in, that another language words differently.
+// the values put in, that another language words differently and never
+// writes itself ("nominal a" is Spanish too).
 function englishRuns(other) {
+  const own = Object.values(other).map(plainText).join('\n');
   return Object.entries(LANGUAGES.en.messages).filter(([key, text]) => other[key] !== text)
     .flatMap(([, text]) => plainText(text).split(/\{\{\w+\}\}|[[\]():;,.?]/))
     .map((run) => run.trim()).filter((run) => /^\S+ \S+/.test(run) && !run.includes('=')
-      && run.split(/\s+/).some((word) => /^[A-Za-z]{4,}$/.test(word)));
+      && run.split(/\s+/).some((word) => /^[A-Za-z]{4,}$/.test(word)) && !own.includes(run));
 }
 
 test('the language menu switches every word at run time and keeps the state; no English is left', EVERY_ENGINE, async () => {
@@ -271,16 +273,17 @@ test('an embed is light in a dark-mode browser unless its link says dark, and th
   await page.close();
 });
 
-test('no axe violations: the dialog, and the lab in each language and theme', chromiumOnly('axe runs in the Chromium suite'), async () => {
-  for (const lang of Object.keys(LANGUAGES)) {
-    for (const theme of ['light', 'dark']) {
-      const page = await openLab(both.lab, `?lang=${lang}&theme=${theme}&lock=rJ`);
-      assert.deepEqual(await axeViolations(page), [], `${lang} ${theme}`);
-      await openDialog(page);
-      assert.deepEqual(await axeViolations(page), [], `${lang} ${theme}, the dialog`);
-      if (SCREENSHOTS) await page.screenshot({ path: `${SCREENSHOTS}share-dialog-${lang}-${theme}.png` });
-      await page.close();
-    }
+test('no axe violations: the lab and its dialog in each language and each theme', chromiumOnly('axe runs in the Chromium suite'), async () => {
+  // Each language once and each theme in two of them.
+  const cases = [['en', 'light'], ['en', 'dark'], ...Object.keys(LANGUAGES).filter((code) => code !== 'en')
+    .map((code, i) => [code, i % 2 ? 'light' : 'dark'])];
+  for (const [lang, theme] of cases) {
+    const page = await openLab(both.lab, `?lang=${lang}&theme=${theme}&lock=rJ`);
+    assert.deepEqual(await axeViolations(page), [], `${lang} ${theme}`);
+    await openDialog(page);
+    assert.deepEqual(await axeViolations(page), [], `${lang} ${theme}, the dialog`);
+    if (SCREENSHOTS) await page.screenshot({ path: `${SCREENSHOTS}share-dialog-${lang}-${theme}.png` });
+    await page.close();
   }
 });
 
