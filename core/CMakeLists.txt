@@ -1,9 +1,11 @@
 add_library(accel_core
   src/bounds.cpp
   src/certified.cpp
+  src/decimal.cpp
   src/decimal_text.cpp
   src/expansion.cpp
   src/filter.cpp
+  src/messages.cpp
   src/number_text.cpp
   src/parameters.cpp
   src/request_grid.cpp

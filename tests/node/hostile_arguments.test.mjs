@@ -101,7 +101,7 @@ test('10^5 throwing arguments through every entry leave no handle, no byte and t
   assert.deepEqual(core.memoryUsage(), before);
   assert.deepStrictEqual(answers(core), expected);
   // And the bits are a fresh core's: the lesson's default case.
-  assert.deepEqual(core.bounds(defaults).acceleration, [0.5833333333333334, 1.6249999999999998]);
+  assert.deepEqual(core.bounds(defaults).acceleration, [0.5833333333333334, 1.625]);
   assert.deepStrictEqual(answers(await loadCore()), expected);
 });
 

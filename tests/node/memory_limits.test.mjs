@@ -45,7 +45,7 @@ test('a trajectory beyond the memory is refused, then the largest calls still ru
   const ones = new Float64Array(LIMITS.samples).fill(1);
   const trajectory = core.trajectory(defaults, { v: ones, aDes: ones });
   assert.equal(trajectory.lo.length, LIMITS.samples);
-  assert.deepEqual([trajectory.lo.at(-1), trajectory.hi.at(-1)], [0.5833333333333334, 1.6249999999999998]);
+  assert.deepEqual([trajectory.lo.at(-1), trajectory.hi.at(-1)], [0.5833333333333334, 1.625]);
   assert.equal(core.memoryUsage().mallocBytes, before.mallocBytes);
   assert.equal(core.memoryUsage().valHandles, before.valHandles);
 });

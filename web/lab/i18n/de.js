@@ -134,6 +134,7 @@ export default Object.freeze({
   'error.roundsToZero': '{{text}} rundet auf 0, die nächste Zahl, die das Labor hält.',
   'error.roundsToZeroCertified': '{{text}} rundet auf 0, die nächste Zahl, die das Labor hält; Zertifiziert liest sie wie eingegeben.',
   'readouts.atMost': 'höchstens {{value}}',
+  'readouts.roundingNote': 'Rundung: Hier können das einfache a_min, a_max und der größte Fehler um bis zu {{largest}} rad/s² abweichen, weil sich die Terme von N aufheben, was die gezeigten Ziffern ändern kann; schalte Zertifiziert ein für Intervalle, die die exakten Werte enthalten.',
   'readouts.certifiedNote': 'Zertifiziert: Ein mit ✓ markierter Wert ist der exakte Wert für die eingegebenen Zahlen, auf die gezeigten Ziffern; zeige auf ein ✓ oder fokussiere es für das Intervall, das ihn einschließt. Ein Wert in Klammern ist ein nach außen gerundetes Intervall, das den exakten Wert enthält. Die Datentabelle und die CSV geben die Einschlüsse des Bands an.',
   'readouts.widerNote': 'Hier sind einige Enden breiter als die nächsten Gleitkommazahlen, weil eine Eingabe oder ein Ergebnis extrem groß oder klein ist; sie enthalten den exakten Wert trotzdem.',
   'readouts.beyondNote': 'Wo das Band den oberen oder unteren Rand des Diagramms erreicht, liegt sein exaktes Ende jenseits der größten Gleitkommazahl (etwa 1.8e308), daher ist sein zertifiziertes Ende unendlich.',

@@ -136,6 +136,7 @@ export default Object.freeze({
   'error.roundsToZero': '{{text}} rounds to 0, the nearest number the lab holds.',
   'error.roundsToZeroCertified': '{{text}} rounds to 0, the nearest number the lab holds; Certified reads it as typed.',
   'readouts.atMost': 'at most {{value}}',
+  'readouts.roundingNote': 'Rounding: here the plain a_min, a_max and worst error may be off by up to {{largest}} rad/s², as the terms of N cancel, which can change the digits shown; switch on Certified for intervals that contain the exact values.',
   'readouts.certifiedNote': 'Certified: a value marked ✓ is the exact value for the numbers as typed, to the digits shown; hover over or focus a ✓ for the interval that encloses it. A value in brackets is an interval rounded outward, which contains the exact value. The data table and the CSV give the band’s enclosures.',
   'readouts.widerNote': 'Here some ends are wider than the nearest doubles, as an input or a result is extremely large or small; they still contain the exact value.',
   'readouts.beyondNote': 'Where the band meets the top or bottom of the plot, its exact end is beyond the largest double (about 1.8e308), so its certified end is infinite.',

@@ -133,6 +133,7 @@ export default Object.freeze({
   'error.roundsToZero': '{{text}} se redondea a 0, el número más cercano que guarda el laboratorio.',
   'error.roundsToZeroCertified': '{{text}} se redondea a 0, el número más cercano que guarda el laboratorio; Certificado lo lee tal como se escribió.',
   'readouts.atMost': 'como mucho {{value}}',
+  'readouts.roundingNote': 'Redondeo: aquí a_min, a_max y el peor error sin certificar pueden desviarse hasta {{largest}} rad/s², porque los términos de N se cancelan, lo que puede cambiar los dígitos mostrados; activa Certificado para obtener intervalos que contienen los valores exactos.',
   'readouts.certifiedNote': 'Certificado: un valor marcado con ✓ es el valor exacto para los números tal como se escribieron, con los dígitos mostrados; pasa el ratón o enfoca un ✓ para ver el intervalo que lo encierra. Un valor entre corchetes es un intervalo redondeado hacia fuera, que contiene el valor exacto. La tabla de datos y el CSV dan los intervalos de la banda.',
   'readouts.widerNote': 'Aquí algunos extremos son más anchos que los dobles más cercanos, porque una entrada o un resultado es extremadamente grande o pequeño; aun así contienen el valor exacto.',
   'readouts.beyondNote': 'Donde la banda toca el borde superior o inferior del gráfico, su extremo exacto está más allá del mayor doble (unos 1.8e308), así que su extremo certificado es infinito.',

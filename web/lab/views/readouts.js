@@ -5,8 +5,9 @@
 // torque and the candidates too): where a value's enclosure fixes its six
 // digits they show once, with a certified mark that gives the enclosure on
 // hover and focus; otherwise the enclosure itself, rounded outward. A note
-// says what that means. A hidden group (data-shows names its part,
-// hidden-parts.js) is emptied and hidden, not filled.
+// says what that means, and in plain mode where rounding could show. A
+// hidden group (data-shows names its part, hidden-parts.js) is emptied and
+// hidden, not filled.
 import { translator } from '../state/i18n.js';
 import { QUANTITIES, UNIT_TEXT } from '../state/quantities.js';
 import { quantityText, rangeText, valueText, withUnit } from './format.js';
@@ -32,8 +33,17 @@ function asTypedNote(asTyped, t) {
 // doubles is an infinity, drawn at the plot's edge (chart.js).
 const reachesInfinity = (sweep) => Boolean(sweep) && [sweep.lo, sweep.hi].some((ends) => ends.some((x) => !Number.isFinite(x)));
 
-function certifiedNote({ certified, bounds, sweep, asTyped = [] }, t) {
-  if (!certified) return '';
+// Plain, the core bounds each end's rounding error (bounds.errorBound); where
+// that could change the sixth decimal shown, the terms cancel and it says so.
+const SHOWN_DIGIT = 5e-7;
+function roundingNote({ errorBound }, t) {
+  const largest = Math.max(...errorBound.acceleration, errorBound.worstError ?? 0);
+  if (!(largest >= SHOWN_DIGIT)) return '';
+  return t('readouts.roundingNote', { largest: largest.toPrecision(2) });
+}
+
+function readoutNote({ certified, bounds, sweep, asTyped = [] }, t) {
+  if (!certified) return bounds ? roundingNote(bounds, t) : '';
   return [t('readouts.certifiedNote'), bounds && !bounds.tightest ? t('readouts.widerNote') : '',
     reachesInfinity(sweep) ? t('readouts.beyondNote') : '', asTypedNote(asTyped, t)].filter(Boolean).join(' ');
 }
@@ -171,7 +181,7 @@ export function createReadouts(root) {
       for (const group of groups) group.hidden = !shown[group.dataset.shows];
       allHidden.hidden = groups.some((group) => !group.hidden);
       root.classList.toggle('is-certified', result.certified);
-      showNote(note, shown.readouts ? certifiedNote(result, t) : '');
+      showNote(note, shown.readouts ? readoutNote(result, t) : '');
       if (bounds && shown.readouts) renderBounds(bounds, result);
       if (bounds && shown.candidates) renderCandidates(bounds, result);
       if (model && shown.selected) renderSelected(result);
