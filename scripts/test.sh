@@ -7,30 +7,51 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Each section says how long it took, so the suite's 15-minute budget can be
+# watched section by section.
+section() {
+  if [[ -n ${title:-} ]]; then echo "== $title: $((SECONDS - since)) s"; fi
+  title=$1
+  since=$SECONDS
+  if [[ -n $title ]]; then echo "== $title"; fi
+}
+
+section "Dependencies (apt-get, npm ci)"
 bash scripts/ensure-deps.sh
 
-echo "== Formatting (clang-format)"
+section "Formatting (clang-format)"
 git ls-files -z -- '*.cpp' '*.hpp' | xargs -0 -r clang-format --dry-run --Werror
 
+section "Build (native, WebAssembly, site)"
 bash scripts/build.sh
 
-echo "== C++ tests (ctest)"
+section "C++ tests (ctest)"
 npm run --silent test:cpp
 
-echo "== Certified bounds: the same bits natively and in WebAssembly"
+section "Certified bounds: the same bits natively and in WebAssembly"
 bash scripts/certified-digest.sh
 
-echo "== Fuzzing under AddressSanitizer and UndefinedBehaviorSanitizer (bounded)"
+section "Fuzzing under AddressSanitizer and UndefinedBehaviorSanitizer (bounded)"
 bash scripts/fuzz.sh
 
-echo "== Node tests (JS API)"
+section "Node tests (JS API)"
 npm run --silent test:node
 
-echo "== Browser tests (Chromium)"
+section "Browser tests (Chromium)"
 npm run --silent test:browser
 
-# The engine subset (tests marked EVERY_ENGINE) in the other two engines.
-echo "== Browser tests, engine subset (Firefox ESR, WebKitGTK)"
+# The engine subset (tests marked EVERY_ENGINE) in the other two engines, side
+# by side: each mostly waits on its own browser. Each engine's output is kept
+# whole and printed after both end.
+section "Browser tests, engine subset (Firefox ESR and WebKitGTK, side by side)"
+status=0
+pids=()
 for engine in firefox webkit; do
-  npm run --silent test:browser -- --engine "$engine"
+  npm run --silent test:browser -- --engine "$engine" > "build/test-browser-$engine.log" 2>&1 &
+  pids+=($!)
 done
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+cat build/test-browser-firefox.log build/test-browser-webkit.log
+section ""
+echo "== npm test: $SECONDS s in all"
+exit "$status"
