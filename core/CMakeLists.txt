@@ -7,6 +7,7 @@ add_library(accel_core
   src/number_text.cpp
   src/parameters.cpp
   src/request_grid.cpp
+  src/model_samples.cpp
   src/trajectory.cpp
 )
 target_include_directories(accel_core PUBLIC include)
