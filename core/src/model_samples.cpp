@@ -1,6 +1,7 @@
 #include "accel/model_samples.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -29,9 +30,15 @@ constexpr std::string_view kDistributionNames[] = {"uniform", "corners", "normal
 // which draws are accepted): a degree-10 Taylor polynomial at x/16, where it
 // errs by under 1e-17, squared four times.
 double exp_on_acceptance_range(double x) {
+  // 1/k, rounded once at compile time, spares ten divisions a draw.
+  constexpr auto kInverse = [] {
+    std::array<double, 11> inverse{};
+    for (int k = 1; k <= 10; ++k) inverse[k] = 1.0 / k;
+    return inverse;
+  }();
   const double t = x / 16;
   double sum = 1;
-  for (int k = 10; k >= 1; --k) sum = 1 + sum * t / k;
+  for (int k = 10; k >= 1; --k) sum = 1 + sum * t * kInverse[k];
   for (int i = 0; i < 4; ++i) sum *= sum;
   return sum;
 }

@@ -7,12 +7,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <tuple>
 #include <vector>
 
 #include "accel/certified.hpp"
 #include "accel/parameters.hpp"
+#include "fixtures.hpp"
 
 namespace accel {
 namespace {
@@ -56,6 +60,48 @@ TEST(SplitMix64, FirstValuesAreTheReferenceImplementations) {
   EXPECT_EQ(seeded.next(), 0xBDD732262FEB6E95ULL);
   // The top 53 bits of 0xE220A8397B1DCDAF, times 2^-53.
   EXPECT_EQ(SplitMix64(0).unit(), 0.8833108082136426);
+}
+
+// FNV-1a, 64 bits, over each double's little-endian bytes, as the fixture says.
+std::uint64_t digest(const std::vector<const std::vector<double>*>& arrays) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const auto* values : arrays) {
+    for (const double value : *values) {
+      unsigned char bytes[sizeof value];
+      std::memcpy(bytes, &value, sizeof value);
+      for (const unsigned char byte : bytes) hash = (hash ^ byte) * 0x100000001b3ULL;
+    }
+  }
+  return hash;
+}
+
+TEST(SampleModels, TheNativeCoreDrawsTheSharedFixturesModelsBitForBit) {
+  std::ifstream in(testing::fixture_path("model_samples.json"));
+  const auto fixture = nlohmann::json::parse(in);
+  const std::vector<double> v = fixture["states"]["v"];
+  const std::vector<double> a_des = fixture["states"]["aDes"];
+  for (const auto& entry : fixture["cases"]) {
+    SCOPED_TRACE(entry["params"].dump() + " " + entry["sampleDist"].get<std::string>());
+    const auto family = resolve_family(testing::parameters_from(entry["params"]));
+    const auto spec =
+        sample_spec(entry["samples"], entry["sampleSeed"], entry["sampleDist"].get<std::string>());
+    ASSERT_TRUE(family.ok() && spec.ok());
+    const auto models = sample_models(family.value(), spec.value());
+    for (std::size_t m = 0; m < 3; ++m) {
+      EXPECT_EQ(models.inertia[m], entry["first"][m][0].get<double>());
+      EXPECT_EQ(models.damping[m], entry["first"][m][1].get<double>());
+      EXPECT_EQ(models.disturbance[m], entry["first"][m][2].get<double>());
+    }
+    const auto sampled = sampled_accelerations(family.value(), models, v, a_des).value();
+    for (std::size_t s = 0; s < v.size(); ++s) {
+      EXPECT_EQ(sampled.sampled[s].lo, entry["sampledLo"][s].get<double>());
+      EXPECT_EQ(sampled.sampled[s].hi, entry["sampledHi"][s].get<double>());
+      EXPECT_EQ(sampled.coverage[s], entry["coverage"][s].get<double>());
+    }
+    const auto hash =
+        digest({&models.inertia, &models.damping, &models.disturbance, &sampled.acceleration});
+    EXPECT_EQ(hash, std::stoull(entry["digest"].get<std::string>(), nullptr, 16));
+  }
 }
 
 TEST(SampleModels, EveryModelLiesInTheBox) {

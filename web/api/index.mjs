@@ -73,6 +73,17 @@ export async function loadCore(options = {}) {
       const { v, aDes } = read.samples(samples);
       return unwrap(module.trajectory(numbers, given, v, aDes));
     },
+    // Random models of the box (SplitMix64 from seed; uniform, corners or
+    // normal) and, at each state (v[i], aDes[i]) under the nominal command,
+    // their accelerations (acceleration[i * count + m]), the range they reach
+    // (sampledLo, sampledHi), the band (bandLo, bandHi) and the share of its
+    // width they cover (coverage). The same models in Node and every browser.
+    sampleModels(params, spec, states) {
+      const { numbers, given } = read.parameters(params);
+      const { numbers: countAndSeed, distribution } = read.sampleSpec(spec);
+      const { v, aDes } = read.samples(states, 'states');
+      return unwrap(module.samples(numbers, given, countAndSeed, distribution, v, aDes));
+    },
     // A certified end printed with `decimals` digits, rounded down or up.
     formatDown(value, decimals) {
       read.formatting(value, decimals);

@@ -124,13 +124,28 @@ export function createReader(parameterKeys) {
     },
     model: (model) => numbersOf(model, 'model', ['j', 'b', 'd']),
     position: (position) => numbersOf(position, 'position', ['sJ', 'sB', 'sD']),
-    samples(samples) {
-      checkObject(samples, 'samples');
-      checkKeys(samples, 'unknown samples key', (key) => key === 'v' || key === 'aDes');
+    // A trajectory's samples, or the states sampleModels evaluates at (name 'states').
+    samples(samples, name = 'samples') {
+      checkObject(samples, name);
+      checkKeys(samples, `unknown ${name} key`, (key) => key === 'v' || key === 'aDes');
       const { v, aDes } = samples;
-      if (v === undefined) fail('missing samples key v', ['v']);
-      if (aDes === undefined) fail('missing samples key aDes', ['aDes']);
-      return { v: samplesOf(v, 'samples v', 'v'), aDes: samplesOf(aDes, 'samples aDes', 'aDes') };
+      if (v === undefined) fail(`missing ${name} key v`, ['v']);
+      if (aDes === undefined) fail(`missing ${name} key aDes`, ['aDes']);
+      return { v: samplesOf(v, `${name} v`, 'v'), aDes: samplesOf(aDes, `${name} aDes`, 'aDes') };
+    },
+    // sampleModels' { samples, sampleSeed, sampleDist } (the lab's keys) as
+    // [count, seed] and the distribution's name; the core checks their values.
+    sampleSpec(spec) {
+      const keys = ['samples', 'sampleSeed', 'sampleDist'];
+      checkObject(spec, 'sample spec');
+      checkKeys(spec, 'unknown sample spec key', (key) => keys.includes(key));
+      const { samples, sampleSeed = 0, sampleDist = 'uniform' } = spec;
+      if (typeof samples !== 'number') fail(`samples must be a number, got ${typeName(samples)}`, ['samples']);
+      if (typeof sampleSeed !== 'number') fail(`sampleSeed must be a number, got ${typeName(sampleSeed)}`, ['sampleSeed']);
+      if (typeof sampleDist !== 'string' || sampleDist.length > 40) {
+        fail(`sampleDist must be uniform, corners or normal, got ${typeName(sampleDist)}`, ['sampleDist']);
+      }
+      return { numbers: Float64Array.of(samples, sampleSeed), distribution: sampleDist };
     },
     // The arguments of formatDown and formatUp; the binding checks that decimals is a small integer.
     formatting(value, decimals) {

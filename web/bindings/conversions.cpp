@@ -85,11 +85,6 @@ val bounds_object_of(const Bounds& bounds, const Box& box) {
   return out;
 }
 
-// A copy: a view into the heap would go stale when the memory grows.
-val copy_out(const std::vector<double>& values) {
-  return val(emscripten::typed_memory_view(values.size(), values.data())).call<val>("slice");
-}
-
 val key_array(const std::vector<std::string>& keys) {
   val array = val::array();
   for (std::size_t i = 0; i < keys.size(); ++i) array.set(i, keys[i]);
@@ -130,6 +125,11 @@ std::vector<double> doubles_of(const val& array) {
   std::vector<double> values(array["length"].as<std::size_t>());
   val(emscripten::typed_memory_view(values.size(), values.data())).call<void>("set", array);
   return values;
+}
+
+// A copy: a view into the heap would go stale when the memory grows.
+val copy_out(const std::vector<double>& values) {
+  return val(emscripten::typed_memory_view(values.size(), values.data())).call<val>("slice");
 }
 
 val failure(const InputError& error) {

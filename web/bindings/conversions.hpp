@@ -48,6 +48,9 @@ Result<IntervalParameterSet> interval_parameter_set(const GivenParameters& param
 // A Float64Array copied into the heap at once, by TypedArray.set.
 std::vector<double> doubles_of(const val& array);
 
+// A Float64Array copy of values; a view into the heap would go stale when the memory grows.
+val copy_out(const std::vector<double>& values);
+
 template <std::size_t N>
 std::array<double, N> doubles_of(const val& array) {
   std::array<double, N> values{};
