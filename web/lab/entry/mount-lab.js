@@ -16,8 +16,9 @@ import { showNote } from '../views/note.js';
 import { CONTROL_NAMES } from '../state/option-schema.js';
 import { applyState, publicState, readOptions } from '../state/options.js';
 import { createPlotTable } from '../views/plot-table.js';
-import { ACTUAL_KEYS, QUANTITIES } from '../state/quantities.js';
+import { ACTUAL_KEYS, QUANTITIES, SAMPLE_KEYS } from '../state/quantities.js';
 import { createReadouts } from '../views/readouts.js';
+import { createSampleChoices, createSampleReadouts } from '../views/sample-readouts.js';
 import { createState } from '../state/state.js';
 import { createSwitches } from '../views/switches.js';
 import { createLabMarkup } from '../views/template.js';
@@ -32,6 +33,7 @@ const CONTROL_GROUPS = {
   'sweep-controls': ['aFrom', 'aTo'],
   'position-controls': ['sJ', 'sB', 'sD'],
   'actual-controls': ACTUAL_KEYS,
+  'sample-controls': SAMPLE_KEYS,
 };
 
 // What a handle's on() listens to: every change of the state, and a reveal.
@@ -59,7 +61,7 @@ function removeUnshown(root, view) {
 // Then every group and panel left with no control, so no empty frame or
 // stray heading remains, and marks the layout the CSS should use.
 function removeEmpty(root, view) {
-  const empty = (element) => !element.querySelector('.control, .switch, .position, .reset');
+  const empty = (element) => !element.querySelector('.control, .switch, .position, .reset, .sample-choice, .more-samples');
   for (const group of [...root.querySelectorAll('[data-group]')].reverse()) if (empty(group)) group.remove();
   const controls = root.querySelector('[data-part="controls-panel"]');
   if (empty(controls)) controls.remove();
@@ -108,6 +110,7 @@ export async function mountLab(element, options = {}) {
     { presets: view.presets, radioName: idFor('position') },
   );
   const switches = createSwitches(part, state);
+  const sampleChoices = createSampleChoices({ menu: part('sample-dist'), more: part('more-samples') }, state);
   removeEmpty(root, view);
 
   const chart = createChart(part('plot'), {
@@ -124,6 +127,10 @@ export async function mountLab(element, options = {}) {
     part('plot-caption').focus();
   });
   const readouts = createReadouts(part('readouts'));
+  const sampleReadouts = createSampleReadouts({
+    group: part('sample-readouts'), title: part('sample-title'), sentence: part('sample-note'), legend: part('sample-legend'),
+    range: root.querySelector('[data-readout="sampled-range"]'), coverage: root.querySelector('[data-readout="sample-coverage"]'),
+  });
   const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table'), bandWords: part('data-band') });
   const announcer = createAnnouncer(part('announcer'));
   const link = () => new URL(queryFor(state.get(), view), base).href;
@@ -140,6 +147,7 @@ export async function mountLab(element, options = {}) {
   controls.sync(state.get());
   choices.sync(state.get());
   switches.sync(state.get());
+  sampleChoices.sync(state.get());
   actions?.render({});
 
   let core;
@@ -159,9 +167,11 @@ export async function mountLab(element, options = {}) {
     controls.sync(current);
     choices.sync(current);
     switches.sync(current);
+    sampleChoices.sync(current);
     waiting.render(current.hide);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
     readouts.render(result);
+    sampleReadouts.render(result);
     table.render(result);
     actions?.render(result);
     announcer.render(result);

@@ -8,6 +8,7 @@ import { NEAREST, outward } from '../views/format.js';
 import { modelOf } from './actual-model.js';
 import { shownParts } from './hidden-parts.js';
 import { ACTUAL_KEYS, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
+import { sampledModels } from './sampled-models.js';
 import { roundsToZero } from './typed-numbers.js';
 
 // An error's keys are those of the argument it concerns; the sweep's range
@@ -104,8 +105,10 @@ export function evaluate(core, state) {
   const actual = model && attempt(errors, () => core.actual(params, model), MODEL_KEYS, explicit);
   const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
   const sweep = attempt(errors, () => core.sweep(asked, actual ? { ...range, model } : range), SWEEP_RANGE_KEYS);
+  // The samples would show where a hidden band lies: they are drawn with it.
+  const samples = sweep && mode.shown.band ? attempt(errors, () => sampledModels(core, params, state)) : undefined;
   // The parameters certified mode read as typed rather than as their doubles, for the note that says so.
   const asTyped = certified ? PARAMETER_KEYS.filter((key) => state.typed[key] !== undefined)
     .map((key) => ({ key, text: state.typed[key], value: state[key] })) : [];
-  return { ...mode, bounds, model, actual, sweep, errors, asTyped };
+  return { ...mode, bounds, model, actual, sweep, samples, errors, asTyped };
 }

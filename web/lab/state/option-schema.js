@@ -8,7 +8,7 @@
 // option but a name controls= takes.
 import { HIDEABLE_PARTS } from './hidden-parts.js';
 import { PRESETS, presetSlug } from './presets.js';
-import { ACTUAL_KEYS, FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
+import { ACTUAL_KEYS, FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS, SAMPLE_DISTRIBUTIONS } from './quantities.js';
 
 const EVERYWHERE = Object.freeze(['url', 'mount', 'controls']);
 const LINK_AND_MOUNT = Object.freeze(['url', 'mount']);
@@ -21,9 +21,11 @@ const CONTROLLED = [
   // null: the component follows the selected position (actual-model.js).
   ...ACTUAL_KEYS.map((name) => stateOption(name, 'number or null')),
   ...FLAG_KEYS.map((name) => stateOption(name, 'boolean')),
+  { ...stateOption('sampleDist', 'choice'), values: SAMPLE_DISTRIBUTIONS },
   // The named positions of the selected model, the reset button, the actions
-  // (copy link, downloads) and the Reveal button, shown while a part is hidden.
-  ...['positions', 'reset', 'actions', 'reveal'].map((name) => ({ name, type: 'part', in: ['controls'] })),
+  // (copy link, downloads), the Reveal button, shown while a part is hidden,
+  // and "Add 100 more" sampled models.
+  ...['positions', 'reset', 'actions', 'reveal', 'more-samples'].map((name) => ({ name, type: 'part', in: ['controls'] })),
 ];
 export const CONTROL_NAMES = Object.freeze(CONTROLLED.map(({ name }) => name));
 const PRESET_NAMES = Object.freeze(PRESETS.map(presetSlug));

@@ -49,6 +49,8 @@ const CHECKS = {
     : fail(`unknown preset ${String(value)}`)),
   list: listValue,
   'preset list': listValue,
+  choice: ({ name, values }, value) => (values.includes(value) ? value
+    : fail(`${name} must be one of ${values.join(', ')}, got ${String(value)}`)),
   id: ({ name }, value) => (typeof value === 'string' && ID_PATTERN.test(value) ? value
     : fail(`${name} must be a letter followed by up to 39 letters, digits, _ or -, got ${String(value)}`)),
   'link base': ({ name }, value) => (typeof value === 'string' || value instanceof URL ? value

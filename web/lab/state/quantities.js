@@ -9,7 +9,10 @@ export const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
 export const POSITION_KEYS = ['sJ', 'sB', 'sD'];
 // The requested-acceleration range of the plot.
 export const SWEEP_KEYS = ['aFrom', 'aTo'];
-export const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS];
+// The sampled models drawn under the band (sampled-models.js): how many, and
+// the seed of the core's generator.
+export const SAMPLE_KEYS = ['samples', 'sampleSeed'];
+export const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS, ...SAMPLE_KEYS];
 // The selected model's J, B and d given explicitly, anywhere (even outside
 // the box), each in place of what its position gives; null when it follows
 // the position (actual-model.js).
@@ -18,6 +21,8 @@ export const ACTUAL_KEYS = ['actualJ', 'actualB', 'actualD'];
 // the controls. certified: the band and the bounds are the core's certified
 // ones, for the numbers as typed, printed outward (evaluate.js, format.js).
 export const FLAG_KEYS = ['certified'];
+// Where the sampled models come from in the box (the core's names).
+export const SAMPLE_DISTRIBUTIONS = Object.freeze(['uniform', 'corners', 'normal']);
 
 // Enough points for smooth lines; the core adds the kinks exactly.
 export const SWEEP_POINTS = 201;
@@ -52,6 +57,8 @@ export const QUANTITIES = {
   sD: { symbol: ['s', 'D'], name: 'disturbance position', unit: UNITS.none, min: -1, max: 1, step: 0.05, initial: -0.5 },
   aFrom: { symbol: null, name: 'sweep from', unit: UNITS.acceleration, step: 0.5, initial: -2, slider: false },
   aTo: { symbol: null, name: 'sweep to', unit: UNITS.acceleration, step: 0.5, initial: 2, slider: false },
+  samples: { symbol: ['N', ''], name: 'sampled models', unit: UNITS.none, min: 0, max: 10_000, step: 100, initial: 0 },
+  sampleSeed: { symbol: null, name: 'seed', unit: UNITS.none, step: 1, initial: 1, slider: false },
   actualJ: { symbol: ['J', ''], name: 'actual inertia', unit: UNITS.inertia, ...EXPLICIT },
   actualB: { symbol: ['B', ''], name: 'actual damping', unit: UNITS.damping, ...EXPLICIT },
   actualD: { symbol: ['d', ''], name: 'actual disturbance', unit: UNITS.torque, ...EXPLICIT },
@@ -66,6 +73,7 @@ export const UNIT_SPOKEN = Object.fromEntries(Object.entries(UNITS).map(([k, u])
 export const INITIAL_STATE = Object.freeze({
   ...Object.fromEntries([...NUMBER_KEYS, ...ACTUAL_KEYS].map((key) => [key, QUANTITIES[key].initial])),
   certified: false,
+  sampleDist: 'uniform',
   typed: Object.freeze({}),
   hide: Object.freeze([]),
 });

@@ -60,6 +60,10 @@ const READERS = {
   },
   list: readList,
   'preset list': readList,
+  choice({ name, values }, text, notes) {
+    if (!values.includes(text)) notes.push(`${name}=${quoted(text)} is not one of ${values.join(', ')}`);
+    return values.includes(text) ? text : undefined;
+  },
 };
 
 export function readQuery(search) {
@@ -99,7 +103,7 @@ export function ignoredNote(notes) {
 
 // The switches and lists of the link that differ from their defaults, in
 // the schema's order (the numbers and the preset come from describeCase).
-const WRITTEN = optionsIn('url').filter(({ type }) => type === 'boolean' || type.endsWith('list'));
+const WRITTEN = optionsIn('url').filter(({ type }) => type === 'boolean' || type === 'choice' || type.endsWith('list'));
 
 // Each value encoded on its own, so a list keeps its commas readable
 // ("controls=aDes,rJ"); URLSearchParams would write %2C.
@@ -112,7 +116,8 @@ export function queryFor(state, view) {
   for (const { name, type, default: initial } of WRITTEN) {
     const value = given[name];
     if (type === 'boolean' && value) pairs.push([name, ['1']]);
-    if (type !== 'boolean' && !sameList(value, initial)) pairs.push([name, value.length ? value : ['none']]);
+    if (type === 'choice' && value !== initial) pairs.push([name, [value]]);
+    if (type.endsWith('list') && !sameList(value, initial)) pairs.push([name, value.length ? value : ['none']]);
   }
   const text = pairs.map(([key, values]) => `${key}=${values.map(encodeURIComponent).join(',')}`).join('&');
   return text ? `?${text}` : '';

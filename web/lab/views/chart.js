@@ -13,6 +13,7 @@ import { caseSentence } from './case-text.js';
 import { hatNodes } from './hats.js';
 import { bandText, quantityText, rangeText, sixDecimals } from './format.js';
 import { UNIT_TEXT } from '../state/quantities.js';
+import { sampledModelsPlot, setSampledModels } from './sampled-models-plot.js';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title);
 
@@ -96,7 +97,7 @@ export function paletteOf(element) {
   const read = (name) => style.getPropertyValue(name).trim();
   return {
     band: read('--band'), bandFill: read('--band-fill'), nominal: read('--nominal'), selected: read('--selected'),
-    marker: read('--marker'), panel: read('--panel'), text: read('--text'), grid: read('--grid'), axis: read('--axis'),
+    sampled: read('--sampled'), marker: read('--marker'), panel: read('--panel'), text: read('--text'), grid: read('--grid'), axis: read('--axis'),
     font: style.fontFamily,
   };
 }
@@ -154,6 +155,7 @@ function paint({ data, options }, c) {
     scale.grid.color = (context) => (context.tick?.value === 0 ? c.axis : c.grid);
   }
   options.plugins.requestLine.color = c.marker;
+  options.plugins.sampledModels.color = c.sampled;
 }
 
 function options({ plugins, ...extra }) {
@@ -177,6 +179,7 @@ function options({ plugins, ...extra }) {
       },
       legend: { display: false },
       requestLine: { x: null },
+      sampledModels: {},
       ...plugins,
     },
   };
@@ -238,7 +241,7 @@ export function shapeSentence({ certified, round, sweep, actual, shown }) {
 // background).
 export function buildChart(canvas, palette, extra = {}, plugins = []) {
   Chart.defaults.font.family = palette.font;
-  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [requestLine, ...plugins] };
+  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [sampledModelsPlot, requestLine, ...plugins] };
   paint(config, palette);
   return new Chart(canvas, config);
 }
@@ -252,6 +255,7 @@ export function plot(chart, result, state) {
   const sets = chart.data.datasets;
   for (const set of sets) set.data = [];
   chart.options.plugins.requestLine.x = null;
+  setSampledModels(chart, result.samples, state.aDes);
   if (sweep) {
     const selected = sweep.selected && shown.selected;
     const limits = niceLimits([sweep.nominal, ...(shown.band ? [sweep.lo, sweep.hi] : []), ...(selected ? [sweep.selected] : [])]);

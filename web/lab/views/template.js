@@ -67,6 +67,22 @@ const LAB = `
         <div class="control-list" data-part="actual-controls"></div>
       </fieldset>
 
+      <fieldset class="group" data-group="samples">
+        <legend class="group-title">Sample models</legend>
+        <p class="hint">Random models from the box, drawn under the band by the core’s seeded generator (SplitMix64): a seed gives the same models everywhere. 0 models is off.</p>
+        <div class="control-list" data-part="sample-controls"></div>
+        <div class="sample-choices">
+          <label class="sample-choice" data-part="sampleDist"><span>Distribution</span>
+            <select data-part="sample-dist">
+              <option value="uniform">uniform in the box</option>
+              <option value="corners">only the box’s corners</option>
+              <option value="normal">normal, half-width = 2σ</option>
+            </select>
+          </label>
+          <button type="button" class="more-samples" data-part="more-samples" data-action="add-samples">Add 100 more</button>
+        </div>
+      </fieldset>
+
       <button type="button" class="reset" data-part="reset">Reset everything</button>
     </div>
 
@@ -80,6 +96,7 @@ const LAB = `
         <li data-shows="band"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><rect class="swatch-band" x="0.75" y="2" width="26.5" height="10"/></svg><span>allowed band [a<sub>min</sub>, a<sub>max</sub>]</span></li>
         <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-nominal" x1="0" y1="7" x2="28" y2="7"/></svg><span>nominal prediction a = a<sub>des</sub></span></li>
         <li data-shows="selected"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-selected" x1="0" y1="7" x2="28" y2="7"/><path class="swatch-selected-point" d="M14 2.5 L18.5 7 L14 11.5 L9.5 7 Z"/></svg><span>selected actual model</span></li>
+        <li data-part="sample-legend" hidden><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-sampled" x1="0" y1="10" x2="28" y2="3"/><line class="swatch-sampled" x1="0" y1="5" x2="28" y2="11"/></svg><span>sampled models (not a bound)</span></li>
         <li data-shows="band"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><circle class="swatch-marker" cx="14" cy="7" r="4.5"/></svg><span>band ends at the current a<sub>des</sub></span></li>
       </ul>
       <div class="plot-frame">
@@ -111,6 +128,15 @@ const LAB = `
           <div class="readout"><dt>Worst absolute error</dt><dd data-readout="worst-error"></dd></div>
         </dl>
         <p class="note certified-note" data-part="certified-note" role="status" hidden></p>
+      </div>
+
+      <div class="readout-group samples-group" data-part="sample-readouts" hidden>
+        <h3 class="readout-subtitle" data-part="sample-title">Sampled models</h3>
+        <dl class="readout-list">
+          <div class="readout is-sampled"><dt>Sampled range at a<sub>des</sub></dt><dd data-readout="sampled-range"></dd></div>
+          <div class="readout"><dt>Share of the band’s width covered</dt><dd data-readout="sample-coverage"></dd></div>
+        </dl>
+        <p class="sample-note" data-part="sample-note"></p>
       </div>
 
       <div class="readout-group" data-shows="selected">
