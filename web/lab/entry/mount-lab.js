@@ -231,6 +231,14 @@ export async function mountLab(element, options = {}) {
       return () => revealListeners.delete(guarded);
     },
     link,
+    // The sampled models as drawn (copies), or null: their accelerations at
+    // the sweep's two ends and at the request, their range and coverage there.
+    sampledModels() {
+      const samples = latest?.result.samples;
+      if (!samples) return null;
+      const { atFrom, atTo, atRequest, range, band } = samples;
+      return { ...samples, atFrom: atFrom.slice(), atTo: atTo.slice(), atRequest: atRequest.slice(), range: [...range], band: [...band] };
+    },
     destroy() {
       if (destroyed) return;
       destroyed = true;

@@ -11,6 +11,7 @@ import { POSITION_OF } from '../state/actual-model.js';
 import { partsPhrase } from '../state/hidden-parts.js';
 import { ACTUAL_KEYS, PARAMETER_KEYS, QUANTITIES, UNIT_ASCII } from '../state/quantities.js';
 import { outsidePhrases } from '../views/model-text.js';
+import { samplesSentence } from '../views/sample-readouts.js';
 
 // Each column: its name, the part it belongs to, and its values in the sweep.
 const COLUMNS = [
@@ -57,6 +58,7 @@ function header(result, state, link) {
     }),
   ];
   if (actual && shown.selected) lines.push(modelLine(result, state));
+  if (result.samples) lines.push(samplesSentence(result.samples, UNIT_ASCII.acceleration).replace(/’/g, "'"));
   lines.push(`link: ${link}`);
   return lines.map((line) => `# ${line}`);
 }

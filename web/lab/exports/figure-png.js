@@ -23,14 +23,20 @@ const LEGEND = [
 
 // Chart.js styles a point-style legend item like the dataset's points, which
 // have no dashes; the nominal line's dash comes from the dataset itself.
-const legendLabels = (shown) => (chart) => {
+// The sampled models are no dataset (sampled-models-plot.js): their item is drawn as a thin line.
+const legendLabels = ({ shown, samples }) => (chart) => {
   const items = Legend.defaults.labels.generateLabels(chart);
-  return LEGEND.filter(({ part }) => !part || shown[part]).map(({ label, text, pointStyle }) => ({
+  const labels = LEGEND.filter(({ part }) => !part || shown[part]).map(({ label, text, pointStyle }) => ({
     ...items.find((item) => item.text === label),
     lineDash: chart.data.datasets.find((set) => set.label === label).borderDash,
     text,
     pointStyle,
   }));
+  const color = chart.options.plugins.sampledModels.color;
+  const sampled = { text: 'sampled models (not a bound)', pointStyle: 'line', strokeStyle: color, fillStyle: color, lineWidth: 1.5 };
+  if (!samples) return labels;
+  const ends = labels.findIndex(({ pointStyle }) => pointStyle === 'circle');
+  return ends < 0 ? [...labels, sampled] : [...labels.slice(0, ends), sampled, ...labels.slice(ends)];
 };
 
 // The case under the title, centred, one line each: a layout box of the
@@ -96,7 +102,7 @@ export function figurePng(holder, result, state) {
     layout: { padding: 16 },
     plugins: {
       title: { display: true, text: TITLE, font: { size: 18, weight: '600' }, color: palette.text },
-      legend: { display: true, labels: { usePointStyle: true, generateLabels: legendLabels(result.shown), color: palette.text } },
+      legend: { display: true, labels: { usePointStyle: true, generateLabels: legendLabels(result), color: palette.text } },
     },
   }, [paper, caseLines(captionLines(result, state), { size: 13, color: palette.text, paddingBottom: 8 })]);
   chart.resize(SIZE.width, SIZE.height);

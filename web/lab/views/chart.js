@@ -14,6 +14,7 @@ import { hatNodes } from './hats.js';
 import { bandText, quantityText, rangeText, sixDecimals } from './format.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { sampledModelsPlot, setSampledModels } from './sampled-models-plot.js';
+import { samplesSentence } from './sample-readouts.js';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title);
 
@@ -309,7 +310,7 @@ export function createChart(canvas, { emptyNote, captionText, description, legen
         span.append(...hatNodes(`${line} `));
         return span;
       }));
-      description.textContent = shapeSentence(result);
+      description.textContent = [shapeSentence(result), samplesSentence(result.samples)].filter(Boolean).join(' ');
     },
     destroy() {
       scheme.removeEventListener('change', toScreen);

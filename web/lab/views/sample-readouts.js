@@ -24,6 +24,13 @@ export function samplesPhrase({ count, distribution, seed }) {
   return `${count.toLocaleString('en-US')} ${KIND[distribution]} ${count === 1 ? 'model' : 'models'} (seed ${seed})`;
 }
 
+// For the plot's description and the CSV: what the samples reach at the request.
+export function samplesSentence(samples, unit = UNIT_TEXT.acceleration) {
+  if (!samples) return '';
+  return `${samplesPhrase(samples)} are drawn under the band, not as a bound; at the current request they reach `
+    + `${bandText(...samples.range, unit, NEAREST)}, ${coverageText(samples.coverage)} of the band’s width.`;
+}
+
 export function createSampleReadouts({ group, range, coverage, sentence, legend, title }) {
   return {
     render({ samples }) {
