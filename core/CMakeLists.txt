@@ -9,5 +9,6 @@ add_library(accel_core
   src/request_grid.cpp
   src/model_samples.cpp
   src/trajectory.cpp
+  src/velocity_sweep.cpp
 )
 target_include_directories(accel_core PUBLIC include)

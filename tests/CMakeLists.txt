@@ -31,3 +31,6 @@ target_link_libraries(decimal_text_test PRIVATE gmpxx gmp)
 accel_test(number_text_test cpp/number_text_test.cpp)
 accel_test(trajectory_test cpp/trajectory_test.cpp cpp/fixtures.cpp)
 accel_test(model_samples_test cpp/model_samples_test.cpp cpp/fixtures.cpp)
+# The band across velocity against the exact rational reference (GMP).
+accel_test(velocity_sweep_test cpp/velocity_sweep_test.cpp)
+target_link_libraries(velocity_sweep_test PRIVATE gmpxx gmp)
