@@ -14,15 +14,15 @@ namespace {
 
 std::optional<InputError> check_velocity_range(const SweepRange& range) {
   if (!std::isfinite(range.from)) {
-    return InputError{"vFrom must be finite, got " + shortest_text(range.from), {"vFrom"}};
+    return InputError{"v from must be finite, got " + shortest_text(range.from), {"from"}};
   }
   if (!std::isfinite(range.to)) {
-    return InputError{"vTo must be finite, got " + shortest_text(range.to), {"vTo"}};
+    return InputError{"v to must be finite, got " + shortest_text(range.to), {"to"}};
   }
   if (!(range.from < range.to) || !std::isfinite(range.to - range.from)) {
     return InputError{
-        "vTo must be > vFrom = " + shortest_text(range.from) + ", got " + shortest_text(range.to),
-        {"vTo"}};
+        "v to must be > v from = " + shortest_text(range.from) + ", got " + shortest_text(range.to),
+        {"to"}};
   }
   if (auto points = sweep_points(range.points); !points.ok()) return points.input_error();
   return std::nullopt;
@@ -87,6 +87,29 @@ Result<VelocityBand> sweep_velocity_band(const ModelFamily& family, double a_des
     band.selected.push_back(response.value().acceleration);
   }
   return band;
+}
+
+Result<VelocityBand> certified_velocity_band(const IntervalParameterSet& parameters,
+                                             const SweepRange& range,
+                                             const std::optional<JointModel>& selected) {
+  IntervalParameterSet at_rest = parameters;
+  at_rest.set("v", 0.0);
+  // The box's and the request's certified rules, once.
+  if (const auto checked = certified_bounds(at_rest); !checked.ok()) return checked.input_error();
+  const auto family = resolve_family(at_rest.lower());
+  if (!family.ok()) return family.input_error();
+  auto band = sweep_velocity_band(family.value(), *at_rest.lower().a_des, range, selected);
+  if (!band.ok()) return band;
+  VelocityBand certified = band.value();
+  for (std::size_t i = 0; i < certified.v.size(); ++i) {
+    IntervalParameterSet at_speed = parameters;
+    at_speed.set("v", certified.v[i]);
+    const auto bounds = certified_bounds(at_speed);
+    if (!bounds.ok()) return bounds.input_error();
+    certified.a_min[i] = bounds.value().acceleration.lo;
+    certified.a_max[i] = bounds.value().acceleration.hi;
+  }
+  return certified;
 }
 
 }  // namespace accel

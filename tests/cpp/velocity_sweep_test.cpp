@@ -131,13 +131,44 @@ TEST(VelocityBand, DampingErrorVanishesAtRest) {
   }
 }
 
+TEST(VelocityBand, CertifiedEndsEncloseTheExactBand) {
+  IntervalParameterSet parameters;
+  for (const auto& [key, text] : {std::pair{"jHat", "1"},
+                                  {"bHat", "0.2"},
+                                  {"rJ", "0.2"},
+                                  {"rB", "0.1"},
+                                  {"dMax", "0.2"},
+                                  {"v", "1"},
+                                  {"aDes", "0.3"}}) {
+    ASSERT_FALSE(parameters.set_decimal(key, text));
+  }
+  const auto band = certified_velocity_band(parameters, {-2, 2, 41});
+  ASSERT_TRUE(band.ok()) << band.error();
+  const VelocityBand& b = band.value();
+  for (std::size_t i = 0; i < b.v.size(); ++i) {
+    // The exact band for the decimals as typed: 0.2 and 0.3 as exact reals.
+    reference::ExactParameters exact;
+    exact.j_hat = mpq_class(1);
+    exact.b_hat = mpq_class(1, 5);
+    exact.r_j = mpq_class(1, 5);
+    exact.r_b = mpq_class(1, 10);
+    exact.d_max = mpq_class(1, 5);
+    exact.velocity = mpq_class(b.v[i]);
+    exact.a_des = mpq_class(3, 10);
+    const auto e = reference::exact_bounds(exact);
+    EXPECT_TRUE(reference::at_or_below(b.a_min[i], e.a_min)) << b.v[i];
+    EXPECT_TRUE(reference::at_or_above(b.a_max[i], e.a_max)) << b.v[i];
+    EXPECT_LE(b.a_max[i] - b.a_min[i], e.a_max.get_d() - e.a_min.get_d() + 1e-12);
+  }
+}
+
 TEST(VelocityBand, RulesNameTheKey) {
   const ModelFamily family = resolve_family(lesson_at(0, 0)).value();
   const auto reversed = sweep_velocity_band(family, 1.0, {2, -2, 201});
-  EXPECT_EQ(reversed.error(), "vTo must be > vFrom = 2, got -2");
-  EXPECT_EQ(reversed.input_error().keys, std::vector<std::string>{"vTo"});
+  EXPECT_EQ(reversed.error(), "v to must be > v from = 2, got -2");
+  EXPECT_EQ(reversed.input_error().keys, std::vector<std::string>{"to"});
   EXPECT_EQ(sweep_velocity_band(family, 1.0, {NAN, 2, 201}).error(),
-            "vFrom must be finite, got nan");
+            "v from must be finite, got nan");
   EXPECT_EQ(sweep_velocity_band(family, NAN, {-2, 2, 201}).error(),
             nominal_command(family, 0, NAN).error());
   EXPECT_EQ(sweep_velocity_band(family, 1.0, {-2, 2, 1}).error(), sweep_points(1).error());

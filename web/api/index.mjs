@@ -55,10 +55,13 @@ export async function loadCore(options = {}) {
       const { numbers, given, texts, certified } = read.parameters(params, withCertified);
       return unwrap(module.bounds(numbers, given, texts, certified));
     },
+    // The band over a_des at the parameters' v, or with range.over = 'v' over
+    // v at their aDes (then { v, lo, hi, nominal, selected }).
     sweep(params, range) {
       const { numbers, given, texts, certified } = read.parameters(params, withCertified);
       const sweep = read.sweep(range);
-      return unwrap(module.sweep(numbers, given, texts, certified, sweep.range, sweep.model));
+      const swept = sweep.over === 'v' ? module.velocitySweep : module.sweep;
+      return unwrap(swept(numbers, given, texts, certified, sweep.range, sweep.model));
     },
     actual(params, model) {
       const { numbers, given } = read.parameters(params);

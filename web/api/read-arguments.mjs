@@ -39,11 +39,11 @@ function checkKeys(object, unknown, isKnown) {
   for (const key of Object.keys(object)) if (!isKnown(key)) fail(`${unknown} ${key}`, [key]);
 }
 
-// The numbers under keys, in their order, every key required; also is a key
-// allowed besides them.
-function numbersOf(object, name, keys, also) {
+// The numbers under keys, in their order, every key required; also are the
+// keys allowed besides them.
+function numbersOf(object, name, keys, also = []) {
   checkObject(object, name);
-  checkKeys(object, `unknown ${name} key`, (key) => key === also || keys.includes(key));
+  checkKeys(object, `unknown ${name} key`, (key) => also.includes(key) || keys.includes(key));
   return Float64Array.from(keys, (key) => {
     const value = object[key];
     if (value === undefined) fail(`missing ${name} key ${key}`, [key]);
@@ -116,11 +116,12 @@ export function createReader(parameterKeys) {
 
   return {
     parameters,
-    // { range: [from, to, points], model: [j, b, d] or undefined }
+    // { range: [from, to, points], model: [j, b, d] or undefined, over: 'aDes' or 'v' }
     sweep(range) {
-      const numbers = numbersOf(range, 'sweep', ['from', 'to', 'points'], 'model');
-      const { model } = range;
-      return { range: numbers, model: model === undefined ? undefined : numbersOf(model, 'model', ['j', 'b', 'd']) };
+      const numbers = numbersOf(range, 'sweep', ['from', 'to', 'points'], ['model', 'over']);
+      const { model, over = 'aDes' } = range;
+      if (over !== 'aDes' && over !== 'v') fail(`sweep over must be 'aDes' or 'v', got ${typeName(over) === 'string' ? `'${over.slice(0, 40)}'` : typeName(over)}`, ['over']);
+      return { range: numbers, model: model === undefined ? undefined : numbersOf(model, 'model', ['j', 'b', 'd']), over };
     },
     model: (model) => numbersOf(model, 'model', ['j', 'b', 'd']),
     position: (position) => numbersOf(position, 'position', ['sJ', 'sB', 'sD']),

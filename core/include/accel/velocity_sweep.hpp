@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "accel/bounds.hpp"
+#include "accel/certified.hpp"
 #include "accel/result.hpp"
 
 namespace accel {
@@ -27,11 +28,21 @@ struct VelocityBand {
   std::vector<double> selected;  // the selected model's acceleration, if one was given
 };
 
-// range.from and range.to are velocities (keys vFrom, vTo); the family must
-// be validated.
+// range.from and range.to are velocities ("v from", "v to" in messages,
+// keys from and to); the family must be validated.
 Result<VelocityBand> sweep_velocity_band(const ModelFamily& family, double a_des,
                                          const SweepRange& range,
                                          const std::optional<JointModel>& selected = std::nullopt);
+
+// The same band with certified ends at each speed (certified_bounds with v
+// set to it; the parameters' own v is ignored). Every a(v) of one model is
+// linear in v, so a_max, their maximum, is convex and a_min concave: straight
+// lines between the certified points still enclose the band in between. The
+// speeds and the lines are those of the plain band at the parameters' lower
+// ends (a model's line is a value, not a bound).
+Result<VelocityBand> certified_velocity_band(
+    const IntervalParameterSet& parameters, const SweepRange& range,
+    const std::optional<JointModel>& selected = std::nullopt);
 
 // The velocities in (from, to) where the band kinks: 0 and the zero
 // crossings of N_min and N_max, in increasing order.
