@@ -59,8 +59,8 @@ test('corners reach the band\'s ends: 100 % of its width', EVERY_ENGINE, async (
 
 test('the link round trip, the menu and Add 100 more', chromiumOnly('uses Playwright\'s selectOption and getByRole'), async () => {
   const page = await openLab(lab, '?samples=9950&sampleSeed=3');
-  assert.equal(await page.inputValue('[data-part="sample-dist"]'), 'uniform');
-  await page.selectOption('[data-part="sample-dist"]', 'normal');
+  assert.equal(await page.inputValue('[data-part="sampleDist"] select'), 'uniform');
+  await page.selectOption('[data-part="sampleDist"] select', 'normal');
   const more = page.getByRole('button', { name: 'Add 100 more' });
   const before = await page.evaluate(() => window.accelLab.sampledModels().atRequest.slice(0, 100));
   await more.click();

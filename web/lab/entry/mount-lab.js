@@ -18,7 +18,8 @@ import { applyState, publicState, readOptions } from '../state/options.js';
 import { createPlotTable } from '../views/plot-table.js';
 import { ACTUAL_KEYS, QUANTITIES, SAMPLE_KEYS } from '../state/quantities.js';
 import { createReadouts } from '../views/readouts.js';
-import { createSampleChoices, createSampleReadouts } from '../views/sample-readouts.js';
+import { createMenus } from '../views/menus.js';
+import { createMoreSamples, createSampleReadouts } from '../views/sample-readouts.js';
 import { createState } from '../state/state.js';
 import { createSwitches } from '../views/switches.js';
 import { createLabMarkup } from '../views/template.js';
@@ -31,6 +32,7 @@ const CONTROL_GROUPS = {
   'box-controls': ['jHat', 'rJ', 'bHat', 'rB', 'dMax'],
   'command-controls': ['v', 'aDes'],
   'sweep-controls': ['aFrom', 'aTo'],
+  'v-sweep-controls': ['vFrom', 'vTo'],
   'position-controls': ['sJ', 'sB', 'sD'],
   'actual-controls': ACTUAL_KEYS,
   'sample-controls': SAMPLE_KEYS,
@@ -61,7 +63,7 @@ function removeUnshown(root, view) {
 // Then every group and panel left with no control, so no empty frame or
 // stray heading remains, and marks the layout the CSS should use.
 function removeEmpty(root, view) {
-  const empty = (element) => !element.querySelector('.control, .switch, .position, .reset, .sample-choice, .more-samples');
+  const empty = (element) => !element.querySelector('.control, .switch, .position, .reset, .menu, .more-samples');
   for (const group of [...root.querySelectorAll('[data-group]')].reverse()) if (empty(group)) group.remove();
   const controls = root.querySelector('[data-part="controls-panel"]');
   if (empty(controls)) controls.remove();
@@ -110,7 +112,8 @@ export async function mountLab(element, options = {}) {
     { presets: view.presets, radioName: idFor('position') },
   );
   const switches = createSwitches(part, state);
-  const sampleChoices = createSampleChoices({ menu: part('sample-dist'), more: part('more-samples') }, state);
+  const menus = createMenus(part, state);
+  const moreSamples = createMoreSamples(part('more-samples'), state);
   removeEmpty(root, view);
 
   const chart = createChart(part('plot'), {
@@ -147,7 +150,8 @@ export async function mountLab(element, options = {}) {
   controls.sync(state.get());
   choices.sync(state.get());
   switches.sync(state.get());
-  sampleChoices.sync(state.get());
+  menus.sync(state.get());
+  moreSamples.sync(state.get());
   actions?.render({});
 
   let core;
@@ -167,7 +171,8 @@ export async function mountLab(element, options = {}) {
     controls.sync(current);
     choices.sync(current);
     switches.sync(current);
-    sampleChoices.sync(current);
+    menus.sync(current);
+    moreSamples.sync(current);
     waiting.render(current.hide);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
     readouts.render(result);

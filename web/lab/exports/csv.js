@@ -14,8 +14,9 @@ import { outsidePhrases } from '../views/model-text.js';
 import { samplesSentence } from '../views/sample-readouts.js';
 
 // Each column: its name, the part it belongs to, and its values in the sweep.
+// The first is the swept quantity's: a_des [rad/s^2], or v [rad/s] (sweep-axis.js).
 const COLUMNS = [
-  { name: 'a_des', values: (sweep) => sweep.aDes },
+  { name: 'swept', values: (sweep) => sweep.x },
   { name: 'a_min', part: 'band', values: (sweep) => sweep.lo },
   { name: 'a_max', part: 'band', values: (sweep) => sweep.hi },
   { name: 'nominal', values: (sweep) => sweep.nominal },
@@ -51,8 +52,9 @@ function header(result, state, link) {
     ...(shown.band ? ['a_min, a_max bound a over the box J in [jHat - rJ, jHat + rJ], B in [bHat - rB, bHat + rB], d in [-dMax, dMax]'] : []),
     ...(certified && shown.band ? [CERTIFIED_LINE] : []),
     ...(held.length ? [`hidden until revealed: ${partsPhrase(held)}`] : []),
+    ...(result.sweep.axis.key === 'v' ? ['the band over the joint velocity v at a fixed request a_des'] : []),
     // Certified, each as the text it was read as.
-    ...PARAMETER_KEYS.filter((key) => key !== 'aDes').map((key) => {
+    ...PARAMETER_KEYS.filter((key) => key !== result.sweep.axis.key).map((key) => {
       const { name, unit } = QUANTITIES[key];
       return `${key} = ${(certified && state.typed[key]) || number(state[key])} ${unit.ascii} (${name})`;
     }),
@@ -68,7 +70,8 @@ export function sweepCsv(result, state, link) {
   const { sweep, shown } = result;
   const columns = COLUMNS.filter(({ part }) => !part || shown[part]);
   const values = columns.map((column) => column.values(sweep));
-  const rows = Array.from(sweep.aDes, (_, i) => values.map((column) => (column ? number(column[i]) : '')).join(','));
-  const names = columns.map(({ name }) => `${name} [${UNIT_ASCII.acceleration}]`).join(',');
+  const rows = Array.from(sweep.x, (_, i) => values.map((column) => (column ? number(column[i]) : '')).join(','));
+  const names = columns.map(({ name }) => (name === 'swept' ? `${sweep.axis.symbol} [${sweep.axis.ascii}]`
+    : `${name} [${UNIT_ASCII.acceleration}]`)).join(',');
   return `${[...header(result, state, link), names, ...rows].join('\r\n')}\r\n`;
 }

@@ -9,12 +9,13 @@ import { modelOf } from './actual-model.js';
 import { shownParts } from './hidden-parts.js';
 import { ACTUAL_KEYS, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
 import { sampledModels } from './sampled-models.js';
+import { sweepRange, withAxis } from './sweep-axis.js';
 import { roundsToZero } from './typed-numbers.js';
 
 // An error's keys are those of the argument it concerns; the sweep's range
-// keys are the plot's aFrom and aTo, the model's those of the explicit actual
-// model. Every other key is the state's own.
-const SWEEP_RANGE_KEYS = { from: 'aFrom', to: 'aTo' };
+// keys are those of the swept axis (aFrom and aTo, or vFrom and vTo:
+// sweep-axis.js), the model's those of the explicit actual model. Every
+// other key is the state's own.
 const MODEL_KEYS = { j: 'actualJ', b: 'actualB', d: 'actualD' };
 
 // The core's own rules (the box, the command, the position, the actual
@@ -103,8 +104,8 @@ export function evaluate(core, state) {
   const model = atPosition && modelOf(atPosition, state);
   const explicit = ACTUAL_KEYS.filter((key) => state[key] !== null);
   const actual = model && attempt(errors, () => core.actual(params, model), MODEL_KEYS, explicit);
-  const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
-  const sweep = attempt(errors, () => core.sweep(asked, actual ? { ...range, model } : range), SWEEP_RANGE_KEYS);
+  const { range, keys: rangeKeys } = sweepRange(state, SWEEP_POINTS);
+  const sweep = withAxis(attempt(errors, () => core.sweep(asked, actual ? { ...range, model } : range), rangeKeys), state);
   // The samples would show where a hidden band lies: they are drawn with it.
   const samples = sweep && mode.shown.band ? attempt(errors, () => sampledModels(core, params, state)) : undefined;
   // The parameters certified mode read as typed rather than as their doubles, for the note that says so.

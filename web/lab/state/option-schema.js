@@ -7,6 +7,7 @@
 // link parameters to it. A part (the named positions, the reset, ...) is no
 // option but a name controls= takes.
 import { HIDEABLE_PARTS } from './hidden-parts.js';
+import { SWEEP_AXES } from './sweep-axis.js';
 import { PRESETS, presetSlug } from './presets.js';
 import { ACTUAL_KEYS, FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS, SAMPLE_DISTRIBUTIONS } from './quantities.js';
 
@@ -22,6 +23,7 @@ const CONTROLLED = [
   ...ACTUAL_KEYS.map((name) => stateOption(name, 'number or null')),
   ...FLAG_KEYS.map((name) => stateOption(name, 'boolean')),
   { ...stateOption('sampleDist', 'choice'), values: SAMPLE_DISTRIBUTIONS },
+  { ...stateOption('sweep', 'choice'), values: SWEEP_AXES },
   // The named positions of the selected model, the reset button, the actions
   // (copy link, downloads), the Reveal button, shown while a part is hidden,
   // and "Add 100 more" sampled models.

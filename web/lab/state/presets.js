@@ -9,6 +9,9 @@ export const PRESETS = [
   { name: 'Zero acceleration command', set: { aDes: 0 } },
   { name: 'Inertia uncertainty only', set: { rB: 0, dMax: 0 } },
   { name: 'Exact nominal model', set: { rJ: 0, rB: 0, dMax: 0 } },
+  // A named view: only damping is uncertain, and the plot sweeps v, where
+  // the band closes at v = 0.
+  { name: 'Damping error vanishes at rest', set: { rJ: 0, dMax: 0, sweep: 'v' } },
 ];
 
 // -1 is the lower end of a range, +1 the upper; the seed's interior example
@@ -21,7 +24,7 @@ export const POSITIONS = [
 ];
 
 // A preset fixes the model and the command; the selected position and the
-// sweep stay as the student left them.
+// sweep's ranges stay as the student left them (a named view also sets the axis).
 export function presetParameters(preset) {
   return { ...pick(INITIAL_STATE, PARAMETER_KEYS), ...preset.set };
 }

@@ -8,7 +8,8 @@ export const PARAMETER_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax', 'v', 'aDes'];
 // The selected model's relative position in the box, each in [-1, 1].
 export const POSITION_KEYS = ['sJ', 'sB', 'sD'];
 // The requested-acceleration range of the plot.
-export const SWEEP_KEYS = ['aFrom', 'aTo'];
+// The range of v when the plot sweeps v (sweep-axis.js).
+export const SWEEP_KEYS = ['aFrom', 'aTo', 'vFrom', 'vTo'];
 // The sampled models drawn under the band (sampled-models.js): how many, and
 // the seed of the core's generator.
 export const SAMPLE_KEYS = ['samples', 'sampleSeed'];
@@ -57,6 +58,8 @@ export const QUANTITIES = {
   sD: { symbol: ['s', 'D'], name: 'disturbance position', unit: UNITS.none, min: -1, max: 1, step: 0.05, initial: -0.5 },
   aFrom: { symbol: null, name: 'sweep from', unit: UNITS.acceleration, step: 0.5, initial: -2, slider: false },
   aTo: { symbol: null, name: 'sweep to', unit: UNITS.acceleration, step: 0.5, initial: 2, slider: false },
+  vFrom: { symbol: null, name: 'v from', unit: UNITS.velocity, step: 0.5, initial: -2, slider: false },
+  vTo: { symbol: null, name: 'v to', unit: UNITS.velocity, step: 0.5, initial: 2, slider: false },
   samples: { symbol: ['N', ''], name: 'sampled models', unit: UNITS.none, min: 0, max: 10_000, step: 100, initial: 0 },
   sampleSeed: { symbol: null, name: 'seed', unit: UNITS.none, step: 1, initial: 1, slider: false },
   actualJ: { symbol: ['J', ''], name: 'actual inertia', unit: UNITS.inertia, ...EXPLICIT },
@@ -74,6 +77,7 @@ export const INITIAL_STATE = Object.freeze({
   ...Object.fromEntries([...NUMBER_KEYS, ...ACTUAL_KEYS].map((key) => [key, QUANTITIES[key].initial])),
   certified: false,
   sampleDist: 'uniform',
+  sweep: 'aDes',
   typed: Object.freeze({}),
   hide: Object.freeze([]),
 });

@@ -228,13 +228,14 @@ export function shapeSentence({ certified, round, sweep, actual, shown }) {
     const lines = selected ? 'the nominal line (dashed) and the selected model (diamonds)' : 'the nominal line (dashed)';
     return `The plot shows ${lines}; ${hiddenClause([bandName(certified)])}.`;
   }
-  const at = (i) => `${bandText(sweep.lo[i], sweep.hi[i], unit, round)} at a_des = ${quantityText(sweep.aDes[i], unit)}`;
+  const { axis } = sweep;
+  const at = (i) => `${bandText(sweep.lo[i], sweep.hi[i], unit, round)} at ${axis.symbol} = ${quantityText(sweep.x[i], axis.unit)}`;
   let lines = 'The nominal line (dashed) lies inside it.';
   if (selected && actual.insideBox) lines = 'The nominal line (dashed) and the selected model (diamonds) lie inside it.';
   if (selected && !actual.insideBox) {
     lines = 'The nominal line (dashed) lies inside it; the selected model (diamonds) lies outside the box, so it need not.';
   }
-  return `Across the plot ${bandName(certified)} goes from ${at(0)} to ${at(sweep.aDes.length - 1)}. ${lines}`;
+  return `Across the plot ${bandName(certified)} goes from ${at(0)} to ${at(sweep.x.length - 1)}. ${lines}`;
 }
 
 // A chart of the lab's datasets in palette; extra adds to its options and
@@ -256,19 +257,23 @@ export function plot(chart, result, state) {
   const sets = chart.data.datasets;
   for (const set of sets) set.data = [];
   chart.options.plugins.requestLine.x = null;
-  setSampledModels(chart, result.samples, state.aDes);
+  setSampledModels(chart, result.samples);
   if (sweep) {
     const selected = sweep.selected && shown.selected;
     const limits = niceLimits([sweep.nominal, ...(shown.band ? [sweep.lo, sweep.hi] : []), ...(selected ? [sweep.selected] : [])]);
-    sets[NOMINAL].data = toPoints(sweep.aDes, sweep.nominal);
+    // The current state on the swept axis: a_des, or v.
+    const now = state[sweep.axis.key];
+    sets[NOMINAL].data = toPoints(sweep.x, sweep.nominal);
     if (shown.band) {
-      sets[BAND_MIN].data = toEdgePoints(sweep.aDes, sweep.lo, limits);
-      sets[BAND_MAX].data = toEdgePoints(sweep.aDes, sweep.hi, limits);
-      sets[MARKER].data = toEdgePoints([state.aDes, state.aDes], bounds.acceleration, limits);
+      sets[BAND_MIN].data = toEdgePoints(sweep.x, sweep.lo, limits);
+      sets[BAND_MAX].data = toEdgePoints(sweep.x, sweep.hi, limits);
+      sets[MARKER].data = toEdgePoints([now, now], bounds.acceleration, limits);
     }
-    if (selected) sets[SELECTED].data = toPoints(sweep.aDes, sweep.selected);
-    chart.options.plugins.requestLine.x = state.aDes;
-    Object.assign(chart.options.scales.x, { min: sweep.aDes[0], max: sweep.aDes.at(-1) });
+    if (selected) sets[SELECTED].data = toPoints(sweep.x, sweep.selected);
+    chart.options.plugins.requestLine.x = now;
+    Object.assign(chart.options.scales.x, { min: sweep.x[0], max: sweep.x.at(-1) });
+    chart.options.scales.x.title.text = `${sweep.axis.title} (${sweep.axis.unit})`;
+    chart.options.plugins.tooltip.callbacks.title = (items) => `${sweep.axis.symbol} = ${quantityText(items[0].parsed.x, sweep.axis.unit)}`;
     Object.assign(chart.options.scales.y, limits);
   }
   chart.update('none');

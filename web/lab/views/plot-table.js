@@ -16,13 +16,17 @@ const bandWordsFor = (certified) => (certified ? 'the certified band (each end r
 // Each group of columns: its headings ([base, subscript] each), the part it
 // belongs to, and its cells' texts at row i (a band point's two ends
 // together, as the core encloses them).
+// The swept values come first: a_des, or v (sweep-axis.js).
+const SWEPT = {
+  aDes: { headings: [['a', 'des']], texts: ({ sweep }, i) => [sixDecimals(sweep.x[i])] },
+  v: { headings: [['v', '']], texts: ({ sweep }, i) => [sixDecimals(sweep.x[i])] },
+};
 const COLUMNS = [
-  { headings: [['a', 'des']], texts: ({ sweep }, i) => [sixDecimals(sweep.aDes[i])] },
   { headings: [['a', 'min'], ['a', 'max']], part: 'band', texts: ({ sweep, round }, i) => round.band(sweep.lo[i], sweep.hi[i], 6) },
   { headings: [['selected a', '']], part: 'selected', texts: ({ sweep }, i) => [sweep.selected ? sixDecimals(sweep.selected[i]) : '—'] },
 ];
 
-const columnsFor = ({ shown }) => COLUMNS.filter(({ part }) => !part || shown[part]);
+const columnsFor = ({ shown, sweep }) => [SWEPT[sweep?.axis.key ?? 'aDes'], ...COLUMNS.filter(({ part }) => !part || shown[part])];
 
 // What the caption says the table holds.
 function contentsWords({ certified, shown }) {
@@ -69,7 +73,7 @@ export function createPlotTable({ toggle, region, bandWords }) {
       head.replaceChildren(headingRow(columns));
       rows.splice(0).forEach((row) => row.remove());
     }
-    const count = latest.sweep ? latest.sweep.aDes.length : 0;
+    const count = latest.sweep ? latest.sweep.x.length : 0;
     while (rows.length > count) rows.pop().remove();
     const cells = columns.reduce((sum, { headings }) => sum + headings.length, 0);
     while (rows.length < count) rows.push(body.appendChild(newRow(cells)));

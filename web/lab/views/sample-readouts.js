@@ -1,7 +1,7 @@
 // The sampled models beside the band: the range they reach at the current
 // request and the share of the band's width they cover (both the core's),
 // the sentence that keeps them in their place, the plot's legend entry, and
-// the controls' distribution menu and "Add 100 more" button.
+// the controls' "Add 100 more" button.
 import { MAX_SAMPLES, MORE_SAMPLES } from '../state/sampled-models.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { NEAREST, bandText } from './format.js';
@@ -50,16 +50,14 @@ export function createSampleReadouts({ group, range, coverage, sentence, legend,
   };
 }
 
-// The menu and the button: each sets the state and is read back from it.
-export function createSampleChoices({ menu, more }, state) {
-  menu?.addEventListener('change', () => state.set({ sampleDist: menu.value }));
+// "Add 100 more": grows the sample, and is off at the most the core draws.
+export function createMoreSamples(more, state) {
   more?.addEventListener('click', () => {
     const { samples } = state.get();
     if (Number.isFinite(samples)) state.set({ samples: Math.min(MAX_SAMPLES, samples + MORE_SAMPLES) });
   });
   return {
     sync(current) {
-      if (menu) menu.value = current.sampleDist;
       if (more) more.disabled = !(Number.isFinite(current.samples) && current.samples < MAX_SAMPLES);
     },
   };

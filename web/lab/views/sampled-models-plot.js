@@ -11,14 +11,14 @@ const MARK_HALF_WIDTH = 7;
 // Each chart's samples and request, beside its options: Chart.js resolves
 // option objects through proxies, which 10,000-element arrays must not go through.
 const drawn = new WeakMap();
-export function setSampledModels(chart, samples, request) {
-  drawn.set(chart, { samples, request });
+export function setSampledModels(chart, samples) {
+  drawn.set(chart, samples);
 }
 
 export const sampledModelsPlot = {
   id: 'sampledModels',
   beforeDatasetsDraw(chart, _args, { color }) {
-    const { samples, request } = drawn.get(chart) ?? {};
+    const samples = drawn.get(chart);
     if (!samples) return;
     const { ctx, chartArea: area, scales } = chart;
     const px = (value) => scales.x.getPixelForValue(value);
@@ -37,7 +37,7 @@ export const sampledModelsPlot = {
       ctx.lineTo(x1, py(samples.atTo[m]));
     }
     ctx.stroke();
-    const x = px(request);
+    const x = px(samples.at);
     ctx.globalAlpha = 0.7;
     ctx.lineWidth = 1;
     ctx.beginPath();

@@ -53,8 +53,16 @@ const LAB = `
         <legend class="group-title">State and command</legend>
         <div class="control-list" data-part="command-controls"></div>
         <div class="sweep" data-group="sweep">
-          <p class="sweep-title">The plot sweeps a<sub>des</sub> over</p>
+          <label class="menu" data-part="sweep"><span>The plot sweeps</span>
+            <select>
+              <option value="aDes">the request a_des</option>
+              <option value="v">the velocity v</option>
+            </select>
+          </label>
+          <p class="sweep-title">a<sub>des</sub> over</p>
           <div class="control-list sweep-list" data-part="sweep-controls"></div>
+          <p class="sweep-title">v over</p>
+          <div class="control-list sweep-list" data-part="v-sweep-controls"></div>
         </div>
       </fieldset>
 
@@ -72,8 +80,8 @@ const LAB = `
         <p class="hint">Random models from the box, drawn under the band by the core’s seeded generator (SplitMix64): a seed gives the same models everywhere. 0 models is off.</p>
         <div class="control-list" data-part="sample-controls"></div>
         <div class="sample-choices">
-          <label class="sample-choice" data-part="sampleDist"><span>Distribution</span>
-            <select data-part="sample-dist">
+          <label class="menu" data-part="sampleDist"><span>Distribution</span>
+            <select>
               <option value="uniform">uniform in the box</option>
               <option value="corners">only the box’s corners</option>
               <option value="normal">normal, half-width = 2σ</option>
