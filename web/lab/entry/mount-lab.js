@@ -19,6 +19,7 @@ import { createPlotTable } from '../views/plot-table.js';
 import { ACTUAL_KEYS, QUANTITIES, SAMPLE_KEYS } from '../state/quantities.js';
 import { createReadouts } from '../views/readouts.js';
 import { createMenus } from '../views/menus.js';
+import { createPinControls, createPinReadouts } from '../views/pin-readouts.js';
 import { createMoreSamples, createSampleReadouts } from '../views/sample-readouts.js';
 import { createState } from '../state/state.js';
 import { createSwitches } from '../views/switches.js';
@@ -114,6 +115,8 @@ export async function mountLab(element, options = {}) {
   const switches = createSwitches(part, state);
   const menus = createMenus(part, state);
   const moreSamples = createMoreSamples(part('more-samples'), state);
+  let latest = null;
+  const pinControls = createPinControls({ pin: part('pin'), clear: part('clear-pins') }, state, () => Boolean(latest?.result.sweep));
   removeEmpty(root, view);
 
   const chart = createChart(part('plot'), {
@@ -130,6 +133,7 @@ export async function mountLab(element, options = {}) {
     part('plot-caption').focus();
   });
   const readouts = createReadouts(part('readouts'));
+  const pinReadouts = createPinReadouts({ group: part('pin-readouts'), list: part('pin-list') });
   const sampleReadouts = createSampleReadouts({
     group: part('sample-readouts'), title: part('sample-title'), sentence: part('sample-note'), legend: part('sample-legend'),
     range: root.querySelector('[data-readout="sampled-range"]'), coverage: root.querySelector('[data-readout="sample-coverage"]'),
@@ -137,7 +141,6 @@ export async function mountLab(element, options = {}) {
   const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table'), bandWords: part('data-band') });
   const announcer = createAnnouncer(part('announcer'));
   const link = () => new URL(queryFor(state.get(), view), base).href;
-  let latest = null;
   const actions = part('actions') && createActions({
     container: part('actions'),
     copyLink: part('copy-link'),
@@ -152,6 +155,7 @@ export async function mountLab(element, options = {}) {
   switches.sync(state.get());
   menus.sync(state.get());
   moreSamples.sync(state.get());
+  pinControls.sync(state.get());
   actions?.render({});
 
   let core;
@@ -173,10 +177,13 @@ export async function mountLab(element, options = {}) {
     switches.sync(current);
     menus.sync(current);
     moreSamples.sync(current);
+    pinControls.sync(current);
     waiting.render(current.hide);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
     readouts.render(result);
     sampleReadouts.render(result);
+    pinReadouts.render(result);
+    part('pin-legend').hidden = result.pins.length === 0;
     table.render(result);
     actions?.render(result);
     announcer.render(result);

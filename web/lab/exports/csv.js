@@ -60,6 +60,7 @@ function header(result, state, link) {
     }),
   ];
   if (actual && shown.selected) lines.push(modelLine(result, state));
+  (result.pins ?? []).forEach(({ label, error }, i) => lines.push(`pin ${i + 1}: ${label}${error ? ` (no band: ${error})` : ''}`));
   if (result.samples) lines.push(samplesSentence(result.samples, UNIT_ASCII.acceleration).replace(/’/g, "'"));
   lines.push(`link: ${link}`);
   return lines.map((line) => `# ${line}`);
@@ -69,9 +70,13 @@ function header(result, state, link) {
 export function sweepCsv(result, state, link) {
   const { sweep, shown } = result;
   const columns = COLUMNS.filter(({ part }) => !part || shown[part]);
-  const values = columns.map((column) => column.values(sweep));
+  // Each pin's band at the plotted points, from the core's trajectory bounds.
+  const pinned = (result.pins ?? []).flatMap(({ columns: band }, i) => (band ? [
+    { name: `pin${i + 1}_min`, values: () => band.lo }, { name: `pin${i + 1}_max`, values: () => band.hi }] : []));
+  const all = [...columns, ...pinned];
+  const values = all.map((column) => column.values(sweep));
   const rows = Array.from(sweep.x, (_, i) => values.map((column) => (column ? number(column[i]) : '')).join(','));
-  const names = columns.map(({ name }) => (name === 'swept' ? `${sweep.axis.symbol} [${sweep.axis.ascii}]`
+  const names = all.map(({ name }) => (name === 'swept' ? `${sweep.axis.symbol} [${sweep.axis.ascii}]`
     : `${name} [${UNIT_ASCII.acceleration}]`)).join(',');
   return `${[...header(result, state, link), names, ...rows].join('\r\n')}\r\n`;
 }

@@ -24,7 +24,7 @@ const LEGEND = [
 // Chart.js styles a point-style legend item like the dataset's points, which
 // have no dashes; the nominal line's dash comes from the dataset itself.
 // The sampled models are no dataset (sampled-models-plot.js): their item is drawn as a thin line.
-const legendLabels = ({ shown, samples }) => (chart) => {
+const legendLabels = ({ shown, samples, pins = [] }) => (chart) => {
   const items = Legend.defaults.labels.generateLabels(chart);
   const labels = LEGEND.filter(({ part }) => !part || shown[part]).map(({ label, text, pointStyle }) => ({
     ...items.find((item) => item.text === label),
@@ -34,9 +34,12 @@ const legendLabels = ({ shown, samples }) => (chart) => {
   }));
   const color = chart.options.plugins.sampledModels.color;
   const sampled = { text: 'sampled models (not a bound)', pointStyle: 'line', strokeStyle: color, fillStyle: color, lineWidth: 1.5 };
-  if (!samples) return labels;
+  const pinColor = chart.options.plugins.pinnedBands.color;
+  const pinned = { text: 'pinned band, numbered (1 dotted, 2 dash-dot, 3 dashed)', pointStyle: 'line', strokeStyle: pinColor,
+    fillStyle: pinColor, lineWidth: 2, lineDash: [2, 3] };
+  const extra = [samples && sampled, pins.length > 0 && pinned].filter(Boolean);
   const ends = labels.findIndex(({ pointStyle }) => pointStyle === 'circle');
-  return ends < 0 ? [...labels, sampled] : [...labels.slice(0, ends), sampled, ...labels.slice(ends)];
+  return ends < 0 ? [...labels, ...extra] : [...labels.slice(0, ends), ...extra, ...labels.slice(ends)];
 };
 
 // The case under the title, centred, one line each: a layout box of the

@@ -8,6 +8,7 @@ import { NEAREST, outward } from '../views/format.js';
 import { modelOf } from './actual-model.js';
 import { shownParts } from './hidden-parts.js';
 import { ACTUAL_KEYS, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
+import { pinnedBands } from './pins.js';
 import { sampledModels } from './sampled-models.js';
 import { sweepRange, withAxis } from './sweep-axis.js';
 import { roundsToZero } from './typed-numbers.js';
@@ -108,8 +109,10 @@ export function evaluate(core, state) {
   const sweep = withAxis(attempt(errors, () => core.sweep(asked, actual ? { ...range, model } : range), rangeKeys), state);
   // The samples would show where a hidden band lies: they are drawn with it.
   const samples = sweep && mode.shown.band ? attempt(errors, () => sampledModels(core, params, state)) : undefined;
+  // Pins are bands too: held back with the band.
+  const pins = sweep && mode.shown.band ? pinnedBands(core, state, sweep, range) : [];
   // The parameters certified mode read as typed rather than as their doubles, for the note that says so.
   const asTyped = certified ? PARAMETER_KEYS.filter((key) => state.typed[key] !== undefined)
     .map((key) => ({ key, text: state.typed[key], value: state[key] })) : [];
-  return { ...mode, bounds, model, actual, sweep, samples, errors, asTyped };
+  return { ...mode, bounds, model, actual, sweep, samples, pins, errors, asTyped };
 }

@@ -9,7 +9,7 @@
 import { HIDEABLE_PARTS } from './hidden-parts.js';
 import { SWEEP_AXES } from './sweep-axis.js';
 import { PRESETS, presetSlug } from './presets.js';
-import { ACTUAL_KEYS, FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS, SAMPLE_DISTRIBUTIONS } from './quantities.js';
+import { ACTUAL_KEYS, INITIAL_STATE, NUMBER_KEYS, SAMPLE_DISTRIBUTIONS, SWITCH_KEYS } from './quantities.js';
 
 const EVERYWHERE = Object.freeze(['url', 'mount', 'controls']);
 const LINK_AND_MOUNT = Object.freeze(['url', 'mount']);
@@ -21,13 +21,13 @@ const CONTROLLED = [
   ...NUMBER_KEYS.map((name) => stateOption(name, 'number')),
   // null: the component follows the selected position (actual-model.js).
   ...ACTUAL_KEYS.map((name) => stateOption(name, 'number or null')),
-  ...FLAG_KEYS.map((name) => stateOption(name, 'boolean')),
+  ...SWITCH_KEYS.map((name) => stateOption(name, 'boolean')),
   { ...stateOption('sampleDist', 'choice'), values: SAMPLE_DISTRIBUTIONS },
   { ...stateOption('sweep', 'choice'), values: SWEEP_AXES },
   // The named positions of the selected model, the reset button, the actions
   // (copy link, downloads), the Reveal button, shown while a part is hidden,
-  // and "Add 100 more" sampled models.
-  ...['positions', 'reset', 'actions', 'reveal', 'more-samples'].map((name) => ({ name, type: 'part', in: ['controls'] })),
+  // "Add 100 more" sampled models, and Pin this band with Clear pins.
+  ...['positions', 'reset', 'actions', 'reveal', 'more-samples', 'pins'].map((name) => ({ name, type: 'part', in: ['controls'] })),
 ];
 export const CONTROL_NAMES = Object.freeze(CONTROLLED.map(({ name }) => name));
 const PRESET_NAMES = Object.freeze(PRESETS.map(presetSlug));
@@ -37,6 +37,8 @@ export const OPTIONS = Object.freeze([
   // null is what getState() reports when no preset matches.
   { ...stateOption('preset', 'preset', LINK_AND_MOUNT), default: null, values: PRESET_NAMES },
   { ...stateOption('hide', 'list', LINK_AND_MOUNT), values: HIDEABLE_PARTS },
+  // The pinned cases (pins.js), each the lesson's parameters.
+  stateOption('pin', 'pins', LINK_AND_MOUNT),
   { name: 'embed', type: 'boolean', default: false, in: LINK_AND_MOUNT, role: 'view' },
   { name: 'controls', type: 'list', default: CONTROL_NAMES, values: CONTROL_NAMES, in: LINK_AND_MOUNT, role: 'view' },
   // A link may name a preset loosely ("Exact nominal model").

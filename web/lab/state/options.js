@@ -5,7 +5,8 @@
 import { releasingExplicit } from './actual-model.js';
 import { DEFAULT_VIEW, optionIn, optionsOfRole } from './option-schema.js';
 import { findPreset, matchingPreset, presetParameters, presetSlug } from './presets.js';
-import { INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
+import { MAX_PINS } from './pins.js';
+import { INITIAL_STATE, NUMBER_KEYS, PARAMETER_KEYS, pick } from './quantities.js';
 import { mergeState } from './state.js';
 import { textBeyondDouble } from './typed-numbers.js';
 
@@ -49,6 +50,17 @@ const CHECKS = {
     : fail(`unknown preset ${String(value)}`)),
   list: listValue,
   'preset list': listValue,
+  pins({ name }, value) {
+    if (!Array.isArray(value) || value.length > MAX_PINS) fail(`${name} must be an array of at most ${MAX_PINS} cases, got ${describe(value)}`);
+    return Object.freeze(value.map((pin) => {
+      checkObject(pin, `each ${name}`);
+      const unknown = Object.keys(pin).find((key) => !PARAMETER_KEYS.includes(key));
+      if (unknown !== undefined) fail(`unknown ${name} key ${unknown}`);
+      const bad = Object.entries(pin).find(([, number]) => typeof number !== 'number');
+      if (bad) fail(`${name} ${bad[0]} must be a number, got ${describe(bad[1])}`);
+      return Object.freeze({ ...pick(INITIAL_STATE, PARAMETER_KEYS), ...pin });
+    }));
+  },
   choice: ({ name, values }, value) => (values.includes(value) ? value
     : fail(`${name} must be one of ${values.join(', ')}, got ${String(value)}`)),
   id: ({ name }, value) => (typeof value === 'string' && ID_PATTERN.test(value) ? value

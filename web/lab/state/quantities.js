@@ -22,6 +22,10 @@ export const ACTUAL_KEYS = ['actualJ', 'actualB', 'actualD'];
 // the controls. certified: the band and the bounds are the core's certified
 // ones, for the numbers as typed, printed outward (evaluate.js, format.js).
 export const FLAG_KEYS = ['certified'];
+// Every switch: the flags, and yLock, which holds the y-axis to the pinned
+// bands while a pin exists (pins.js), on unless switched off. Not a flag: it
+// changes the view, not the case, and names no file.
+export const SWITCH_KEYS = [...FLAG_KEYS, 'yLock'];
 // Where the sampled models come from in the box (the core's names).
 export const SAMPLE_DISTRIBUTIONS = Object.freeze(['uniform', 'corners', 'normal']);
 
@@ -78,6 +82,8 @@ export const INITIAL_STATE = Object.freeze({
   certified: false,
   sampleDist: 'uniform',
   sweep: 'aDes',
+  pin: Object.freeze([]),
+  yLock: true,
   typed: Object.freeze({}),
   hide: Object.freeze([]),
 });

@@ -7,6 +7,7 @@
 // only what differs from the default example.
 import { optionIn, optionsIn } from './option-schema.js';
 import { TYPED_TEXTS } from './options.js';
+import { MAX_PINS, pinText, readPin } from './pins.js';
 import { describeCase, findPreset, presetSlug } from './presets.js';
 import { sameList } from './state.js';
 import { DECIMAL } from './typed-numbers.js';
@@ -60,6 +61,13 @@ const READERS = {
   },
   list: readList,
   'preset list': readList,
+  pins(_option, text, notes) {
+    const read = text.split(',').filter(Boolean).map(readPin);
+    notes.push(...read.filter(({ reason }) => reason).map(({ reason, piece }) => `${reason} ${quoted(piece)}`));
+    const pins = read.filter(({ pin }) => pin).map(({ pin }) => pin);
+    if (pins.length > MAX_PINS) notes.push(`pin holds at most ${MAX_PINS} cases; the first ${MAX_PINS} are used`);
+    return Object.freeze(pins.slice(0, MAX_PINS));
+  },
   choice({ name, values }, text, notes) {
     if (!values.includes(text)) notes.push(`${name}=${quoted(text)} is not one of ${values.join(', ')}`);
     return values.includes(text) ? text : undefined;
@@ -103,7 +111,7 @@ export function ignoredNote(notes) {
 
 // The switches and lists of the link that differ from their defaults, in
 // the schema's order (the numbers and the preset come from describeCase).
-const WRITTEN = optionsIn('url').filter(({ type }) => type === 'boolean' || type === 'choice' || type.endsWith('list'));
+const WRITTEN = optionsIn('url').filter(({ type }) => ['boolean', 'choice', 'pins'].includes(type) || type.endsWith('list'));
 
 // Each value encoded on its own, so a list keeps its commas readable
 // ("controls=aDes,rJ"); URLSearchParams would write %2C.
@@ -115,7 +123,8 @@ export function queryFor(state, view) {
   const given = { ...state, ...view };
   for (const { name, type, default: initial } of WRITTEN) {
     const value = given[name];
-    if (type === 'boolean' && value) pairs.push([name, ['1']]);
+    if (type === 'boolean' && value !== initial) pairs.push([name, [value ? '1' : '0']]);
+    if (type === 'pins' && value.length) pairs.push([name, value.map(pinText)]);
     if (type === 'choice' && value !== initial) pairs.push([name, [value]]);
     if (type.endsWith('list') && !sameList(value, initial)) pairs.push([name, value.length ? value : ['none']]);
   }

@@ -14,6 +14,7 @@ import { hatNodes } from './hats.js';
 import { bandText, quantityText, rangeText, sixDecimals } from './format.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { sampledModelsPlot, setSampledModels } from './sampled-models-plot.js';
+import { pinnedBandsPlot, setPinnedBands } from './pinned-bands-plot.js';
 import { samplesSentence } from './sample-readouts.js';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title);
@@ -98,7 +99,7 @@ export function paletteOf(element) {
   const read = (name) => style.getPropertyValue(name).trim();
   return {
     band: read('--band'), bandFill: read('--band-fill'), nominal: read('--nominal'), selected: read('--selected'),
-    sampled: read('--sampled'), marker: read('--marker'), panel: read('--panel'), text: read('--text'), grid: read('--grid'), axis: read('--axis'),
+    sampled: read('--sampled'), pinned: read('--pinned'), marker: read('--marker'), panel: read('--panel'), text: read('--text'), grid: read('--grid'), axis: read('--axis'),
     font: style.fontFamily,
   };
 }
@@ -157,6 +158,7 @@ function paint({ data, options }, c) {
   }
   options.plugins.requestLine.color = c.marker;
   options.plugins.sampledModels.color = c.sampled;
+  Object.assign(options.plugins.pinnedBands, { color: c.pinned, font: c.font });
 }
 
 function options({ plugins, ...extra }) {
@@ -181,6 +183,7 @@ function options({ plugins, ...extra }) {
       legend: { display: false },
       requestLine: { x: null },
       sampledModels: {},
+      pinnedBands: {},
       ...plugins,
     },
   };
@@ -243,7 +246,7 @@ export function shapeSentence({ certified, round, sweep, actual, shown }) {
 // background).
 export function buildChart(canvas, palette, extra = {}, plugins = []) {
   Chart.defaults.font.family = palette.font;
-  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [sampledModelsPlot, requestLine, ...plugins] };
+  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [sampledModelsPlot, requestLine, pinnedBandsPlot, ...plugins] };
   paint(config, palette);
   return new Chart(canvas, config);
 }
@@ -258,9 +261,15 @@ export function plot(chart, result, state) {
   for (const set of sets) set.data = [];
   chart.options.plugins.requestLine.x = null;
   setSampledModels(chart, result.samples);
+  setPinnedBands(chart, result.pins ?? []);
   if (sweep) {
     const selected = sweep.selected && shown.selected;
-    const limits = niceLimits([sweep.nominal, ...(shown.band ? [sweep.lo, sweep.hi] : []), ...(selected ? [sweep.selected] : [])]);
+    // yLock holds the y-axis to the pins (and the nominal line), so it stays
+    // still while the student changes the lab and widths compare by eye.
+    const pinned = result.pins?.filter((pin) => pin.x) ?? [];
+    const locked = state.yLock && pinned.length > 0;
+    const limits = niceLimits(locked ? [sweep.nominal, ...pinned.flatMap((pin) => [pin.lo, pin.hi])]
+      : [sweep.nominal, ...(shown.band ? [sweep.lo, sweep.hi] : []), ...(selected ? [sweep.selected] : []), ...pinned.flatMap((pin) => [pin.lo, pin.hi])]);
     // The current state on the swept axis: a_des, or v.
     const now = state[sweep.axis.key];
     sets[NOMINAL].data = toPoints(sweep.x, sweep.nominal);

@@ -105,6 +105,7 @@ const LAB = `
         <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-nominal" x1="0" y1="7" x2="28" y2="7"/></svg><span>nominal prediction a = a<sub>des</sub></span></li>
         <li data-shows="selected"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-selected" x1="0" y1="7" x2="28" y2="7"/><path class="swatch-selected-point" d="M14 2.5 L18.5 7 L14 11.5 L9.5 7 Z"/></svg><span>selected actual model</span></li>
         <li data-part="sample-legend" hidden><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-sampled" x1="0" y1="10" x2="28" y2="3"/><line class="swatch-sampled" x1="0" y1="5" x2="28" y2="11"/></svg><span>sampled models (not a bound)</span></li>
+        <li data-part="pin-legend" hidden><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-pinned" x1="0" y1="3" x2="28" y2="3"/><line class="swatch-pinned" x1="0" y1="11" x2="28" y2="11"/></svg><span>pinned band, numbered</span></li>
         <li data-shows="band"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><circle class="swatch-marker" cx="14" cy="7" r="4.5"/></svg><span>band ends at the current a<sub>des</sub></span></li>
       </ul>
       <div class="plot-frame">
@@ -112,6 +113,14 @@ const LAB = `
         <p id="plot-empty" class="plot-empty" data-part="plot-empty" hidden>No band: an input breaks a rule of the model (see its message).</p>
       </div>
       <p id="plot-caption" class="plot-caption" data-part="plot-caption" tabindex="-1"></p>
+      <div class="pins" data-part="pins" role="group" aria-label="Pinned bands">
+        <button type="button" data-part="pin" data-action="pin">Pin this band</button>
+        <button type="button" data-part="clear-pins" data-action="clear-pins">Clear pins</button>
+        <label class="switch" data-part="yLock">
+          <input type="checkbox" role="switch">
+          <span>Hold the y-axis to the pins</span>
+        </label>
+      </div>
       <p id="plot-description" class="visually-hidden" data-part="plot-description"></p>
       <p class="visually-hidden" data-part="announcer" role="status"></p>
       <p class="note is-error" data-part="global-error" role="alert" hidden></p>
@@ -145,6 +154,11 @@ const LAB = `
           <div class="readout"><dt>Share of the band’s width covered</dt><dd data-readout="sample-coverage"></dd></div>
         </dl>
         <p class="sample-note" data-part="sample-note"></p>
+      </div>
+
+      <div class="readout-group pins-group" data-part="pin-readouts" hidden>
+        <h3 class="readout-subtitle">Pinned bands at the current state</h3>
+        <ol class="pin-list" data-part="pin-list"></ol>
       </div>
 
       <div class="readout-group" data-shows="selected">
