@@ -51,6 +51,8 @@ const ENTRIES = {
   actual: [(core, p, m) => core.actual(p, m), [defaults, model]],
   selectedModel: [(core, p, s) => core.selectedModel(p, s), [defaults, position]],
   trajectory: [(core, p, s) => core.trajectory(p, s), [defaults, samples]],
+  'sweep over v': [(core, p, r) => core.sweep(p, r), [defaults, { ...range, model, over: 'v' }]],
+  sampleModels: [(core, p, s, t) => core.sampleModels(p, s, t), [defaults, { samples: 50, sampleSeed: 3, sampleDist: 'normal' }, samples]],
 };
 
 function hostileCalls() {

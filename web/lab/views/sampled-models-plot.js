@@ -22,7 +22,9 @@ export const sampledModelsPlot = {
     if (!samples) return;
     const { ctx, chartArea: area, scales } = chart;
     const px = (value) => scales.x.getPixelForValue(value);
-    const py = (value) => scales.y.getPixelForValue(value);
+    // The y scale is linear: its pixel is y0 + dy a, without a call per point.
+    const y0 = scales.y.getPixelForValue(0);
+    const dy = scales.y.getPixelForValue(1) - y0;
     ctx.save();
     ctx.beginPath();
     ctx.rect(area.left, area.top, area.right - area.left, area.bottom - area.top);
@@ -33,8 +35,8 @@ export const sampledModelsPlot = {
     const [x0, x1] = [px(samples.from), px(samples.to)];
     ctx.beginPath();
     for (let m = 0; m < samples.count; ++m) {
-      ctx.moveTo(x0, py(samples.atFrom[m]));
-      ctx.lineTo(x1, py(samples.atTo[m]));
+      ctx.moveTo(x0, y0 + dy * samples.atFrom[m]);
+      ctx.lineTo(x1, y0 + dy * samples.atTo[m]);
     }
     ctx.stroke();
     const x = px(samples.at);
@@ -42,7 +44,7 @@ export const sampledModelsPlot = {
     ctx.lineWidth = 1;
     ctx.beginPath();
     for (const a of samples.atRequest) {
-      const y = py(a);
+      const y = y0 + dy * a;
       ctx.moveTo(x - MARK_HALF_WIDTH, y);
       ctx.lineTo(x + MARK_HALF_WIDTH, y);
     }
