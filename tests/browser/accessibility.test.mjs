@@ -176,8 +176,9 @@ async function keyboardWalk(page) {
     } else if (stop.type === 'number') {
       const key = stop.id.replace(/^lab-|-box$/g, '');
       const start = (await state(page))[key];
+      const step = Number(await page.$eval(`#${stop.id}`, (box) => box.step));
       await page.keyboard.press('ArrowUp');
-      assert.equal((await state(page))[key], start + 0.5, `${key} ArrowUp`);
+      assert.equal((await state(page))[key], start + step, `${key} ArrowUp`);
       await page.keyboard.press('ArrowDown');
       assert.equal((await state(page))[key], start, `${key} ArrowDown`);
     } else if (stop.type === 'radio') {
@@ -189,6 +190,34 @@ async function keyboardWalk(page) {
       stops.push(next);
       await page.keyboard.press('ArrowUp');
       assert.deepEqual(await state(page), before);
+    } else if (stop.tag === 'SELECT') {
+      // A menu: the arrows pick the next choice and back.
+      const key = stop.id.replace(/^lab-|-menu$/g, '');
+      const start = (await state(page))[key];
+      // From the last choice (a preset may have picked it), up and back down.
+      const last = await page.$eval(`#${stop.id}`, (menu) => menu.selectedIndex === menu.options.length - 1);
+      const [there, back] = last ? ['ArrowUp', 'ArrowDown'] : ['ArrowDown', 'ArrowUp'];
+      await page.keyboard.press(there);
+      assert.notEqual((await state(page))[key], start, `${key} ${there}`);
+      await page.keyboard.press(back);
+      assert.equal((await state(page))[key], start, `${key} ${back}`);
+    } else if (stop.id === 'lab-yLock-switch') {
+      await page.keyboard.press('Space');
+      assert.equal((await state(page)).yLock, false, 'Space switches yLock off');
+      await page.keyboard.press('Space');
+      assert.equal((await state(page)).yLock, true, 'Space switches yLock on');
+    } else if (stop.text === 'Add 100 more') {
+      const before = (await state(page)).samples;
+      await page.keyboard.press('Enter');
+      assert.equal((await state(page)).samples, before + 100);
+      assert.match((await readouts(page))['sample-coverage'].text, /%$/);
+    } else if (stop.text === 'Pin this band') {
+      await page.keyboard.press('Enter');
+      assert.equal((await state(page)).pin.length, 1);
+      assert.equal((await readouts(page))['pinned-acceleration'].value, '0,0');
+    } else if (stop.text === 'Clear pins') {
+      await page.keyboard.press('Enter');
+      assert.deepEqual((await state(page)).pin, []);
     } else if (stop.type === 'checkbox') {
       // The certified switch: Space turns it on, and off again.
       await page.keyboard.press('Space');
@@ -207,8 +236,9 @@ async function keyboardWalk(page) {
     } else if (stop.text === 'Reset everything') {
       await page.keyboard.press('Space');
       const { preset, ...reset } = await state(page);
-      assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, actualJ: null, actualB: null,
-        actualD: null, certified: false, hide: [] });
+      assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, vFrom: -2, vTo: 2, actualJ: null,
+        actualB: null, actualD: null, certified: false, hide: [], samples: 0, sampleSeed: 1, sampleDist: 'uniform',
+        sweep: 'aDes', pin: [], yLock: true });
     } else if (stop.text === 'Copy link') {
       await page.keyboard.press('Enter');
       await page.getByText('Link copied.').waitFor();
@@ -236,7 +266,7 @@ test('the keyboard alone reaches and operates every control, in reading order', 
   // Every focusable element of the lab, in document order; radios are one stop
   // (the walk moves to the next with the arrows), the link field shows only
   // when the clipboard is blocked and the Reveal button while a part is hidden.
-  const expected = await page.evaluate(`[...document.querySelectorAll('.accel-lab :is(input, button, summary, [tabindex="0"])')]
+  const expected = await page.evaluate(`[...document.querySelectorAll('.accel-lab :is(input, select, button, summary, [tabindex="0"])')]
     .filter((element) => !element.closest('[hidden]') && !(element.type === 'radio' && !['0', '1'].includes(element.value)))
     .map(${NAME_OF})`);
   assert.deepEqual(stops.map((stop) => stop.name), expected);

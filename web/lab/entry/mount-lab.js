@@ -68,6 +68,8 @@ function removeEmpty(root, view) {
   for (const group of [...root.querySelectorAll('[data-group]')].reverse()) if (empty(group)) group.remove();
   const controls = root.querySelector('[data-part="controls-panel"]');
   if (empty(controls)) controls.remove();
+  const tools = root.querySelector('[data-part="figure-tools"]');
+  if (tools.children.length === 0) tools.remove();
   root.classList.toggle('is-embed', view.embed);
   root.classList.toggle('no-controls', !root.contains(controls));
   root.classList.toggle('no-presets', view.presets.length === 0);
@@ -183,7 +185,7 @@ export async function mountLab(element, options = {}) {
     readouts.render(result);
     sampleReadouts.render(result);
     pinReadouts.render(result);
-    part('pin-legend').hidden = result.pins.length === 0;
+    part('pin-legend').hidden = !result.pins?.length;
     table.render(result);
     actions?.render(result);
     announcer.render(result);

@@ -16,8 +16,8 @@ export function createPinControls({ pin, clear }, state, hasBand) {
   clear?.addEventListener('click', () => state.set({ pin: Object.freeze([]) }));
   return {
     sync(current) {
+      // Clear pins stays a Tab stop: with no pins it does nothing.
       if (pin) pin.disabled = !hasBand() || current.pin.length >= MAX_PINS;
-      if (clear) clear.disabled = current.pin.length === 0;
     },
   };
 }

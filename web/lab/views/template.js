@@ -54,7 +54,7 @@ const LAB = `
         <div class="control-list" data-part="command-controls"></div>
         <div class="sweep" data-group="sweep">
           <label class="menu" data-part="sweep"><span>The plot sweeps</span>
-            <select>
+            <select id="sweep-menu">
               <option value="aDes">the request a_des</option>
               <option value="v">the velocity v</option>
             </select>
@@ -81,7 +81,7 @@ const LAB = `
         <div class="control-list" data-part="sample-controls"></div>
         <div class="sample-choices">
           <label class="menu" data-part="sampleDist"><span>Distribution</span>
-            <select>
+            <select id="sampleDist-menu">
               <option value="uniform">uniform in the box</option>
               <option value="corners">only the box’s corners</option>
               <option value="normal">normal, half-width = 2σ</option>
@@ -113,25 +113,27 @@ const LAB = `
         <p id="plot-empty" class="plot-empty" data-part="plot-empty" hidden>No band: an input breaks a rule of the model (see its message).</p>
       </div>
       <p id="plot-caption" class="plot-caption" data-part="plot-caption" tabindex="-1"></p>
-      <div class="pins" data-part="pins" role="group" aria-label="Pinned bands">
-        <button type="button" data-part="pin" data-action="pin">Pin this band</button>
-        <button type="button" data-part="clear-pins" data-action="clear-pins">Clear pins</button>
-        <label class="switch" data-part="yLock">
-          <input type="checkbox" role="switch">
-          <span>Hold the y-axis to the pins</span>
-        </label>
-      </div>
       <p id="plot-description" class="visually-hidden" data-part="plot-description"></p>
       <p class="visually-hidden" data-part="announcer" role="status"></p>
       <p class="note is-error" data-part="global-error" role="alert" hidden></p>
     </div>
 
-    <div class="actions" data-part="actions" role="group" aria-label="Share and export">
-      <button type="button" data-part="copy-link">Copy link</button>
-      <button type="button" data-part="download-png">Download PNG</button>
-      <button type="button" data-part="download-csv">Download CSV</button>
-      <p class="actions-status" data-part="actions-status" role="status"></p>
-      <input class="link-field" data-part="link-field" type="text" readonly aria-label="Link to this setup" hidden>
+    <div class="figure-tools" data-part="figure-tools">
+      <div class="actions" data-part="actions" role="group" aria-label="Share and export">
+        <button type="button" data-part="copy-link">Copy link</button>
+        <button type="button" data-part="download-png">Download PNG</button>
+        <button type="button" data-part="download-csv">Download CSV</button>
+        <p class="actions-status" data-part="actions-status" role="status"></p>
+        <input class="link-field" data-part="link-field" type="text" readonly aria-label="Link to this setup" hidden>
+      </div>
+      <div class="pins" data-part="pins" role="group" aria-label="Pinned bands">
+        <button type="button" data-part="pin" data-action="pin">Pin this band</button>
+        <button type="button" data-part="clear-pins" data-action="clear-pins">Clear pins</button>
+        <label class="switch" data-part="yLock">
+          <input type="checkbox" role="switch" id="yLock-switch">
+          <span>Hold the y-axis to the pins</span>
+        </label>
+      </div>
     </div>
 
     <div class="panel readouts" data-part="readouts">
