@@ -5,6 +5,7 @@ add_library(accel_cli STATIC
   json_writer.cpp
   report.cpp
   seed_example.cpp
+  sweep.cpp
   trajectory.cpp
 )
 target_include_directories(accel_cli PUBLIC .)

@@ -13,6 +13,7 @@
 #include "number.hpp"
 #include "report.hpp"
 #include "seed_example.hpp"
+#include "sweep.hpp"
 #include "trajectory.hpp"
 
 namespace {
@@ -24,6 +25,8 @@ constexpr const char* kUsage = R"(Usage:
   accel-bounds --certified [box] [state] [--json]   bounds that contain the exact real values
   accel-bounds [--certified] --batch   JSON Lines on stdin -> one JSON line per input line on stdout
   accel-bounds --trajectory FILE [box]   CSV samples v,a_des -> their bounds as CSV (FILE - is stdin)
+  accel-bounds [--certified] --sweep aDes|v [--sweep-from X --sweep-to X --sweep-points N] [box] [state]
+                              the band over a_des (at v) or over v (at a_des) as CSV
   accel-bounds --example      the lesson's Python example output
   accel-bounds --help
 
@@ -65,6 +68,12 @@ v,a_des,torque,a_min,a_max,worst_error for every sample, under the nominal
 command and the box given by the box flags. The file's errors name the line;
 the bound's name the sample: v[i] is the sample on line i + 2.
 
+--sweep writes a_des,a_min,a_max (or v,a_min,a_max) at --sweep-points evenly
+spaced points from --sweep-from to --sweep-to (defaults -2, 2, 201) and at the
+kinks between them, where the band's slope changes: straight lines between the
+points draw it exactly. Over v the kinks are v = 0, where the damping term's
+extreme switches ends, and the speeds where N_min or N_max crosses zero.
+
 Exit status: 0 on success, 2 on invalid input or usage.
 )";
 
@@ -92,6 +101,9 @@ struct Options {
   bool json = false;
   bool certified = false;
   std::optional<std::string> trajectory;  // the CSV file, - for stdin
+  std::optional<std::string> sweep;       // aDes or v
+  std::map<std::string, double> sweep_range{
+      {"--sweep-from", -2}, {"--sweep-to", 2}, {"--sweep-points", 201}};
 };
 
 int usage_error(const std::string& message) {
@@ -225,6 +237,35 @@ int run_trajectory(const Options& options) {
   return usage_error(message.append(": ").append(*error));
 }
 
+int run_sweep(const Options& options) {
+  const auto axis = cli::sweep_axis(*options.sweep);
+  if (!axis.ok()) return usage_error(axis.error());
+  if (!options.selection.empty() || options.json) {
+    return usage_error("--sweep takes the box and state options and its range only");
+  }
+  const auto points = sweep_points(options.sweep_range.at("--sweep-points"));
+  if (!points.ok()) return usage_error(points.error());
+  const SweepRange range{options.sweep_range.at("--sweep-from"),
+                         options.sweep_range.at("--sweep-to"), points.value()};
+  ParameterTexts texts = with_defaults(options.parameters);
+  // The swept quantity's own value is not used: the sweep sets it.
+  if (axis.value() == cli::SweepAxis::a_des) texts.erase("aDes");
+  Result<std::string> out = std::string();
+  if (options.certified) {
+    const auto parameters = certified_parameters(texts);
+    if (!parameters.ok()) return usage_error(parameters.error());
+    out = cli::certified_sweep_csv(parameters.value(), axis.value(), range);
+  } else {
+    texts.try_emplace("aDes", "0");
+    const auto parameters = plain_parameters(texts);
+    if (!parameters.ok()) return usage_error(parameters.error());
+    out = cli::sweep_csv(parameters.value(), axis.value(), range);
+  }
+  if (!out.ok()) return usage_error(out.error());
+  std::fputs(out.value().c_str(), stdout);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -253,6 +294,18 @@ int main(int argc, char** argv) {
     if (arg == "--trajectory") {
       if (i + 1 >= argc) return usage_error("--trajectory expects a file name (- for stdin)");
       options.trajectory = argv[++i];
+      continue;
+    }
+    if (arg == "--sweep") {
+      if (i + 1 >= argc) return usage_error("--sweep expects aDes or v");
+      options.sweep = argv[++i];
+      continue;
+    }
+    if (options.sweep_range.count(std::string(arg))) {
+      if (i + 1 >= argc) return usage_error(std::string(arg) + " expects a number");
+      const auto value = cli::number(argv[++i]);
+      if (!value) return usage_error(std::string(arg) + " expects a number, got '" + argv[i] + "'");
+      options.sweep_range[std::string(arg)] = *value;
       continue;
     }
     std::optional<std::string_view> key;
@@ -293,5 +346,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (options.trajectory) return run_trajectory(options);
+  if (options.sweep) return run_sweep(options);
   return options.certified ? run_certified(options) : run_single(options);
 }

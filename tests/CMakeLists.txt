@@ -34,3 +34,5 @@ accel_test(model_samples_test cpp/model_samples_test.cpp cpp/fixtures.cpp)
 # The band across velocity against the exact rational reference (GMP).
 accel_test(velocity_sweep_test cpp/velocity_sweep_test.cpp)
 target_link_libraries(velocity_sweep_test PRIVATE gmpxx gmp)
+accel_test(cli_sweep_test cpp/cli_sweep_test.cpp)
+add_dependencies(cli_sweep_test accel-bounds)

@@ -76,7 +76,7 @@ test('320 px wide with every control: no sideways scroll, and it grows with its 
   const first = await settledHeight(page);
   assert.deepEqual(await overflow(frame), { x: 0, y: 0 });
   // Every control, and nothing wider than the frame.
-  assert.equal(await frame.locator('.control').count(), 15);
+  assert.equal(await frame.locator('.control').count(), 19);
   // (The data table for screen readers is laid out out of sight.)
   const wide = await frame.$$eval('.accel-lab *', (elements) => elements
     .filter((element) => !element.closest('.visually-hidden'))

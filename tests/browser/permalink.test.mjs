@@ -4,6 +4,7 @@
 // ignored.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
+import { PRESETS } from '../../web/lab/state/presets.js';
 import {
   EVERY_ENGINE, PORTABLE, UNITS, certifiedBounds, chromiumOnly, datasets, exactBounds, fixtures, openLab, readouts,
   startLab,
@@ -142,7 +143,8 @@ test('a bad view in the link is noted and ignored', PORTABLE, async () => {
     assert.ok(note.includes(part), `note mentions ${part}: ${note}`);
   }
   assert.deepEqual(await page.$$eval('.control', (controls) => controls.map((c) => c.dataset.key)), ['aDes']);
-  assert.equal(await page.locator('[data-preset]').count(), fixtures.presets.length);
+  // The lesson's presets and the named view of the velocity sweep.
+  assert.equal(await page.locator('[data-preset]').count(), PRESETS.length);
   assert.equal((await readouts(page)).acceleration.value, exactBounds(defaults).acceleration);
   assert.deepEqual(page.problems, []);
   await page.close();
