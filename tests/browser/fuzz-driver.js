@@ -77,8 +77,11 @@ function expected(core, state, typed) {
   const model = atPosition && Object.fromEntries(Object.entries(ACTUAL_KEYS)
     .map(([key, component]) => [component, state[key] ?? atPosition[component]]));
   const actual = model && attempt(() => core.actual(params, model));
-  const range = { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
-  const sweep = attempt(() => core.sweep(asked, actual ? { ...range, model } : range));
+  // The plot sweeps a_des or v (sweep=v); x is the swept values.
+  const range = state.sweep === 'v' ? { from: state.vFrom, to: state.vTo, points: SWEEP_POINTS, over: 'v' }
+    : { from: state.aFrom, to: state.aTo, points: SWEEP_POINTS };
+  const swept = attempt(() => core.sweep(asked, actual ? { ...range, model } : range));
+  const sweep = swept && { ...swept, x: swept[state.sweep] };
   return { nan, zeroed, errors, bounds, model, actual, sweep };
 }
 
@@ -185,14 +188,14 @@ function differences(root, lab, state, want, core) {
     ['selected a', hidden('selected') ? undefined : sweep?.selected]]) {
     const data = sets[label];
     // An infinite certified end is drawn at the plot's edge and keeps its value (chart.js).
-    if (!sameNumbers(data.map((p) => p.value ?? p.y), ys ? Array.from(ys) : []) || (ys && !sameNumbers(data.map((p) => p.x), Array.from(sweep.aDes)))) {
+    if (!sameNumbers(data.map((p) => p.value ?? p.y), ys ? Array.from(ys) : []) || (ys && !sameNumbers(data.map((p) => p.x), Array.from(sweep.x)))) {
       found.push(`the plotted ${label} is not the core's sweep`);
     }
   }
   // The data table on screen follows every step (out of sight it waits for a pause).
   const table = root.querySelector('[data-part="data-table"]');
   const rows = table.querySelector('tbody').rows;
-  if (table.classList.contains('visually-hidden')) { /* checked once the input settles */ } else if (rows.length !== (sweep?.aDes.length ?? 0)) {
+  if (table.classList.contains('visually-hidden')) { /* checked once the input settles */ } else if (rows.length !== (sweep?.x.length ?? 0)) {
     found.push(`the data table has ${rows.length} rows`);
   } else if (sweep && !hidden('band') && rows[rows.length - 1].cells[2].textContent !== print.band(sweep.lo.at(-1), sweep.hi.at(-1))[1]) {
     found.push('the data table\'s last row');
