@@ -72,14 +72,15 @@ double draw(SplitMix64& random, Interval range, SampleDistribution distribution)
 }
 
 // The models' accelerations at one state; the same operations, in the same
-// order, as numerator_range and acceleration_range.
-void accelerations_at(const ModelSamples& models, double torque, double velocity,
+// order, as nominal_numerator_range and acceleration_range:
+// (Jhat a_des + (W v + d)) / J.
+void accelerations_at(const ModelSamples& models, double t0, double velocity,
                       double* __restrict out) {
   const std::size_t n = models.inertia.size();
   const double* __restrict j = models.inertia.data();
-  const double* __restrict b = models.damping.data();
+  const double* __restrict w = models.damping_mismatch.data();
   const double* __restrict d = models.disturbance.data();
-  for (std::size_t m = 0; m < n; ++m) out[m] = (torque + -b[m] * velocity + d[m]) / j[m];
+  for (std::size_t m = 0; m < n; ++m) out[m] = (t0 + (w[m] * velocity + d[m])) / j[m];
 }
 
 Interval range_of(const double* values, std::size_t n) {
@@ -126,9 +127,14 @@ ModelSamples sample_models(const ModelFamily& family, const SampleSpec& spec) {
   models.inertia.reserve(n);
   models.damping.reserve(n);
   models.disturbance.reserve(n);
+  models.damping_mismatch.reserve(n);
   for (std::size_t m = 0; m < n; ++m) {
     models.inertia.push_back(draw(random, family.inertia, spec.distribution));
-    models.damping.push_back(draw(random, family.damping, spec.distribution));
+    const double w = draw(random, family.damping_mismatch, spec.distribution);
+    models.damping_mismatch.push_back(w);
+    // For a box given as ranges W's ends were rounded once, so Bhat - W may
+    // step an ulp past B's; the model shown stays in the box.
+    models.damping.push_back(within(family.damping, family.b_hat - w));
     models.disturbance.push_back(draw(random, family.disturbance, spec.distribution));
   }
   return models;
@@ -157,7 +163,7 @@ Result<SampledAccelerations> sampled_accelerations(const ModelFamily& family,
   out.coverage.reserve(states);
   for (std::size_t s = 0; s < states; ++s) {
     double* at = out.acceleration.data() + s * n;
-    accelerations_at(models, bounds.value().torque[s], velocity[s], at);
+    accelerations_at(models, family.j_hat * a_des[s], velocity[s], at);
     const Interval band{bounds.value().a_min[s], bounds.value().a_max[s]};
     out.sampled.push_back(range_of(at, n));
     out.band.push_back(band);

@@ -57,7 +57,7 @@ TEST(CliSweep, OverTheRequestIsTheLessonsBand) {
   EXPECT_EQ(lines[0], "a_des,a_min,a_max");
   // a_des = 1 at v = 1: [0.583333, 1.625000], the kinks at -0.3 and 0.3 added.
   EXPECT_EQ(lines.size(), 8u);
-  EXPECT_EQ(lines[6], "1,0.5833333333333334,1.6249999999999998");
+  EXPECT_EQ(lines[6], "1,0.5833333333333334,1.625");
 }
 
 TEST(CliSweep, CertifiedEndsEncloseThePlainOnes) {

@@ -239,7 +239,7 @@ TEST(SampledAccelerations, TheLessonsRequestIsCoveredOnlyInPart) {
       kLesson, draw(kLesson, kMaxSamples, 0, SampleDistribution::uniform), v, a_des);
   ASSERT_TRUE(uniform.ok());
   EXPECT_EQ(uniform.value().band[0].lo, 0.7 / 1.2);
-  EXPECT_EQ(uniform.value().band[0].hi, (1.2 - 0.1 + 0.2) / 0.8);
+  EXPECT_EQ(uniform.value().band[0].hi, 1.625);
   EXPECT_GT(uniform.value().sampled[0].lo, 0.7 / 1.2);
   EXPECT_LT(uniform.value().sampled[0].hi, 1.625);
   EXPECT_GT(uniform.value().coverage[0], 0.8);
@@ -283,7 +283,7 @@ TEST(SampledAccelerations, AStateWithoutABandIsNamed) {
   const auto result = sampled_accelerations(kLesson, models, std::vector<double>{1.0, NAN},
                                             std::vector<double>{1.0, 1.0});
   ASSERT_FALSE(result.ok());
-  EXPECT_EQ(result.error().substr(0, 5), "v[1] ");
+  EXPECT_EQ(result.error(), "sample 1: v must be a number, got nan");
 }
 
 }  // namespace

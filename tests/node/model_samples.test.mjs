@@ -48,7 +48,7 @@ test('every sampled acceleration lies in the band, and only corners reach its en
 
 test('the lesson\'s request: 10,000 uniform models stop short of [0.583333, 1.625000]', () => {
   const r = core.sampleModels(lesson, { samples: 10_000, sampleSeed: 0 }, { v: [1], aDes: [1] });
-  assert.deepEqual([r.bandLo[0], r.bandHi[0]], [0.7 / 1.2, 1.6249999999999998]);
+  assert.deepEqual([r.bandLo[0], r.bandHi[0]], core.bounds({ ...lesson, v: 1, aDes: 1 }).acceleration);
   assert.ok(r.sampledLo[0] > 0.5834 && r.sampledHi[0] < 1.62);
   assert.ok(r.coverage[0] > 0.9 && r.coverage[0] < 1);
 });
@@ -76,6 +76,6 @@ test('broken specs name their key', () => {
       (error) => error instanceof AccelInputError && error.message === message && error.keys[0] === key);
   }
   assert.throws(() => core.sampleModels({ ...lesson, rJ: 1 }, { samples: 5 }, { v: [1], aDes: [1] }),
-    /J_min = Jhat - rJ must be > 0, got 0/);
-  assert.throws(() => core.sampleModels(lesson, { samples: 5 }, { v: [1, NaN], aDes: [1, 1] }), /^AccelInputError: v\[1\]/);
+    /J_min/);
+  assert.throws(() => core.sampleModels(lesson, { samples: 5 }, { v: [1, NaN], aDes: [1, 1] }), /sample 1: v must be a number/);
 });

@@ -60,10 +60,14 @@ std::string_view distribution_name(SampleDistribution distribution);
 // The models, one index per model. Model i is drawn from the generator's
 // stream after models 0..i-1, so a larger count keeps the first models: a
 // sample grows without changing the ones already drawn.
+// B is drawn as its mismatch Bhat - B over the family's damping_mismatch
+// (the bound's own W), so that a model is evaluated exactly as the band's
+// ends are; damping holds Bhat - W.
 struct ModelSamples {
   std::vector<double> inertia;
   std::vector<double> damping;
   std::vector<double> disturbance;
+  std::vector<double> damping_mismatch;
 };
 
 // The family must be validated (family_from_half_widths, resolve_family, ...).
