@@ -190,6 +190,8 @@ async function keyboardWalk(page) {
       stops.push(next);
       await page.keyboard.press('ArrowUp');
       assert.deepEqual(await state(page), before);
+    } else if (stop.id === 'lab-language') {
+      // The language menu: its own tests switch it (share-dialog.test.mjs).
     } else if (stop.tag === 'SELECT') {
       // A menu: the arrows pick the next choice and back.
       const key = stop.id.replace(/^lab-|-menu$/g, '');
@@ -238,7 +240,18 @@ async function keyboardWalk(page) {
       const { preset, ...reset } = await state(page);
       assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, vFrom: -2, vTo: 2, actualJ: null,
         actualB: null, actualD: null, certified: false, hide: [], samples: 0, sampleSeed: 1, sampleDist: 'uniform',
-        sweep: 'aDes', pin: [], yLock: true });
+        sweep: 'aDes', pin: [], yLock: true, lock: [], lang: 'en' });
+    } else if (stop.text === 'Fullscreen') {
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(() => document.fullscreenElement?.matches('.accel-lab'));
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(() => document.fullscreenElement === null);
+    } else if (stop.text === 'Share and embed…') {
+      // The dialog takes focus, and gives it back when Esc closes it.
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(() => document.activeElement.closest('dialog[open]'));
+      await page.keyboard.press('Escape');
+      await page.waitForFunction(() => document.activeElement.dataset.action === 'share' && !document.querySelector('dialog'));
     } else if (stop.text === 'Copy link') {
       await page.keyboard.press('Enter');
       await page.getByText('Link copied.').waitFor();

@@ -64,6 +64,19 @@ test('Pin this band, up to three, and Clear pins', chromiumOnly('uses Playwright
   await page.close();
 });
 
+test('locked: the pins, the y-axis switch, the menus and Add 100 more change nothing', chromiumOnly('uses Playwright\'s getByRole'), async () => {
+  const page = await openLab(lab, '?lock=pin,yLock,sweep,sampleDist,samples&samples=100&pin=default-example');
+  const before = await page.evaluate(() => window.accelLab.getState());
+  // force: a locked button is aria-disabled, so Playwright would wait for it.
+  for (const name of ['Pin this band', 'Clear pins', 'Add 100 more']) await page.getByRole('button', { name }).click({ force: true });
+  await page.locator('[data-part="yLock"] input').click({ force: true });
+  assert.deepEqual(await page.evaluate(() => [...document.querySelectorAll('label.menu[data-part] select')].map((menu) => menu.disabled)),
+    [true, true]);
+  assert.deepEqual(await page.evaluate(() => window.accelLab.getState()), before);
+  assert.equal(await page.getAttribute('[data-part="pin"]', 'aria-disabled'), 'true');
+  await page.close();
+});
+
 test('the CSV follows the axis and carries the pins', chromiumOnly('reads downloads through Playwright'), async () => {
   const page = await openLab(lab, '?sweep=v&vFrom=-1&vTo=1&pin=negative-acceleration');
   const [csv] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download CSV' }).click()]);

@@ -61,7 +61,7 @@ function header(result, state, link) {
   ];
   if (actual && shown.selected) lines.push(modelLine(result, state));
   (result.pins ?? []).forEach(({ label, error }, i) => lines.push(`pin ${i + 1}: ${label}${error ? ` (no band: ${error})` : ''}`));
-  if (result.samples) lines.push(samplesSentence(result.samples, UNIT_ASCII.acceleration).replace(/’/g, "'"));
+  if (result.samples) lines.push(samplesSentence(result.samples, 'en', UNIT_ASCII.acceleration).replace(/’/g, "'"));
   lines.push(`link: ${link}`);
   return lines.map((line) => `# ${line}`);
 }

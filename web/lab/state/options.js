@@ -61,7 +61,8 @@ const CHECKS = {
       return Object.freeze({ ...pick(INITIAL_STATE, PARAMETER_KEYS), ...pin });
     }));
   },
-  choice: ({ name, values }, value) => (values.includes(value) ? value
+  // null only where it is the default (theme: the page's own choice).
+  choice: ({ name, values, default: initial }, value) => ((value === null && initial === null) || values.includes(value) ? value
     : fail(`${name} must be one of ${values.join(', ')}, got ${String(value)}`)),
   id: ({ name }, value) => (typeof value === 'string' && ID_PATTERN.test(value) ? value
     : fail(`${name} must be a letter followed by up to 39 letters, digits, _ or -, got ${String(value)}`)),

@@ -21,10 +21,11 @@ export function pinText(pin) {
   return [presetSlug(preset ?? PRESETS[0]), ...changes.map(([key, value]) => `${key}_${value}`)].join('~');
 }
 
-// The case in words, for the plot's label and the readouts: "Negative acceleration, rJ = 0.4".
-export function pinLabel(pin) {
+// The case in words, for the plot's label and the readouts: "Negative acceleration, rJ = 0.4";
+// nameOf names the preset (in the lab's language).
+export function pinLabel(pin, nameOf = (preset) => preset.name) {
   const { preset, changes } = describeCase({ ...INITIAL_STATE, ...pin });
-  return [(preset ?? PRESETS[0]).name, ...changes.map(([key, value]) => `${key} = ${value}`)].join(', ');
+  return [nameOf(preset ?? PRESETS[0]), ...changes.map(([key, value]) => `${key} = ${value}`)].join(', ');
 }
 
 // One pin from its link text, or what is wrong with it: the reason and the

@@ -9,11 +9,11 @@ export const SWEEP_AXES = Object.freeze(['aDes', 'v']);
 const AXES = {
   aDes: {
     key: 'aDes', rangeKeys: ['aFrom', 'aTo'], symbol: 'a_des', heading: ['a', 'des'],
-    unit: UNIT_TEXT.acceleration, ascii: UNIT_ASCII.acceleration, title: 'requested acceleration a_des',
+    unit: UNIT_TEXT.acceleration, ascii: UNIT_ASCII.acceleration, titleKey: 'chart.x',
   },
   v: {
     key: 'v', rangeKeys: ['vFrom', 'vTo'], symbol: 'v', heading: ['v', ''],
-    unit: UNIT_TEXT.velocity, ascii: UNIT_ASCII.velocity, title: 'joint velocity v',
+    unit: UNIT_TEXT.velocity, ascii: UNIT_ASCII.velocity, titleKey: 'chart.xV',
   },
 };
 

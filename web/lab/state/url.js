@@ -123,7 +123,8 @@ export function queryFor(state, view) {
   const given = { ...state, ...view };
   for (const { name, type, default: initial } of WRITTEN) {
     const value = given[name];
-    if (type === 'boolean' && value !== initial) pairs.push([name, [value ? '1' : '0']]);
+    // A boolean is written when it differs from its default: 1 for on (certified=1), 0 for off (yLock=0).
+    if (type === 'boolean' && value !== undefined && Boolean(value) !== initial) pairs.push([name, [value ? '1' : '0']]);
     if (type === 'pins' && value.length) pairs.push([name, value.map(pinText)]);
     if (type === 'choice' && value !== initial) pairs.push([name, [value]]);
     if (type.endsWith('list') && !sameList(value, initial)) pairs.push([name, value.length ? value : ['none']]);

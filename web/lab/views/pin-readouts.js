@@ -1,12 +1,14 @@
 // The pinned bands beside the current one: "Pin this band" and "Clear pins",
 // and for each pin its case, its interval at the current state (the core's)
 // and how far the current band's ends lie from it.
-import { MAX_PINS, pinOf } from '../state/pins.js';
+import { MAX_PINS, pinLabel, pinOf } from '../state/pins.js';
+import { presetSlug } from '../state/presets.js';
+import { translator } from '../state/i18n.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { NEAREST, bandText, fixedText } from './format.js';
 
 const signed = (x) => `${x >= 0 ? '+' : '−'}${fixedText(Math.abs(x), 6)}`;
-const PATTERNS = ['dotted', 'dash-dot', 'dashed'];
+const PATTERNS = ['pin.dotted', 'pin.dashDot', 'pin.dashed'];
 
 export function createPinControls({ pin, clear }, state, hasBand) {
   pin?.addEventListener('click', () => {
@@ -23,21 +25,22 @@ export function createPinControls({ pin, clear }, state, hasBand) {
 }
 
 // One pin's line: "1 (dotted) Negative acceleration: [−1.625000, −0.583333] rad/s²; now − pinned: a_min +…, a_max +…"
-function pinItem(pinned, index, bounds) {
+function pinItem(pinned, index, bounds, t) {
   const item = document.createElement('li');
   const name = document.createElement('span');
   name.className = 'pin-name';
-  name.textContent = `${index + 1} (${PATTERNS[index]}): ${pinned.label}`;
+  name.textContent = t('pin.name', { number: index + 1, pattern: t(PATTERNS[index]),
+    label: pinLabel(pinned.pin, (preset) => t(`preset.${presetSlug(preset)}`)) });
   const value = document.createElement('span');
   value.dataset.readout = 'pinned-acceleration';
   value.dataset.pin = String(index + 1);
   if (pinned.error) {
-    value.textContent = `no band: ${pinned.error}`;
+    value.textContent = t('pin.noBand', { error: pinned.error });
     value.dataset.value = '';
   } else {
     const [lo, hi] = pinned.now;
     const [dLo, dHi] = [bounds.acceleration[0] - lo, bounds.acceleration[1] - hi];
-    value.textContent = `${bandText(lo, hi, UNIT_TEXT.acceleration, NEAREST)}; now − pinned: a_min ${signed(dLo)}, a_max ${signed(dHi)}`;
+    value.textContent = t('pin.now', { band: bandText(lo, hi, UNIT_TEXT.acceleration, NEAREST), lo: signed(dLo), hi: signed(dHi) });
     value.dataset.value = `${dLo},${dHi}`;
     value.dataset.pinned = `${lo},${hi}`;
   }
@@ -47,9 +50,10 @@ function pinItem(pinned, index, bounds) {
 
 export function createPinReadouts({ group, list }) {
   return {
-    render({ pins = [], bounds }) {
+    render({ pins = [], bounds, lang }) {
+      const t = translator(lang);
       group.hidden = pins.length === 0 || !bounds;
-      list.replaceChildren(...(bounds ? pins.map((pinned, i) => pinItem(pinned, i, bounds)) : []));
+      list.replaceChildren(...(bounds ? pins.map((pinned, i) => pinItem(pinned, i, bounds, t)) : []));
     },
   };
 }

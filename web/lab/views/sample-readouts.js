@@ -5,6 +5,7 @@
 import { MAX_SAMPLES, MORE_SAMPLES } from '../state/sampled-models.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { NEAREST, bandText } from './format.js';
+import { translate } from '../state/i18n.js';
 
 // A share below 1 never reads 100 %: it is cut, not rounded, to a tenth of a percent.
 export function coverageText(coverage) {
@@ -12,28 +13,24 @@ export function coverageText(coverage) {
   return `${coverage === 1 ? '100' : tenths.toFixed(1)} %`;
 }
 
-const INSIDE = 'Samples can only show the band from inside: however many are drawn, no finite set proves where it ends. '
-  + 'Its ends come from corners of the box (J at an end, B and d at theirs), which random models almost never hit.';
-const AT_CORNERS = 'Corners only: these models reach the band’s ends, because each end is attained at a corner of the box. '
-  + 'They still prove nothing about the models between the corners; the four-quotient argument does.';
-
-const KIND = { uniform: 'uniform', corners: 'corner', normal: 'normal' };
-
-// "10,000 uniform models (seed 1)", "300 corner models (seed 1)"
-export function samplesPhrase({ count, distribution, seed }) {
-  return `${count.toLocaleString('en-US')} ${KIND[distribution]} ${count === 1 ? 'model' : 'models'} (seed ${seed})`;
+// "10,000 uniform models (seed 1)", "300 corner models (seed 1)"; a count, not
+// a number of the core's, so it is grouped as the language groups digits.
+export function samplesPhrase({ count, distribution, seed }, lang = 'en') {
+  const key = `samples.${distribution}${count === 1 ? 'One' : ''}`;
+  return translate(lang, key, { count: count.toLocaleString(lang === 'en' ? 'en-US' : lang), seed });
 }
 
 // For the plot's description and the CSV: what the samples reach at the request.
-export function samplesSentence(samples, unit = UNIT_TEXT.acceleration) {
+export function samplesSentence(samples, lang = 'en', unit = UNIT_TEXT.acceleration) {
   if (!samples) return '';
-  return `${samplesPhrase(samples)} are drawn under the band, not as a bound; at the current request they reach `
-    + `${bandText(...samples.range, unit, NEAREST)}, ${coverageText(samples.coverage)} of the band’s width.`;
+  return translate(lang, 'samples.sentence', {
+    models: samplesPhrase(samples, lang), range: bandText(...samples.range, unit, NEAREST), coverage: coverageText(samples.coverage),
+  });
 }
 
 export function createSampleReadouts({ group, range, coverage, sentence, legend, title }) {
   return {
-    render({ samples }) {
+    render({ samples, lang }) {
       group.hidden = !samples;
       legend.hidden = !samples;
       if (!samples) {
@@ -44,8 +41,8 @@ export function createSampleReadouts({ group, range, coverage, sentence, legend,
       range.dataset.value = samples.range.map(String).join(',');
       coverage.textContent = coverageText(samples.coverage);
       coverage.dataset.value = String(samples.coverage * 100);
-      title.textContent = `Sampled: ${samplesPhrase(samples)}`;
-      sentence.textContent = samples.distribution === 'corners' ? AT_CORNERS : INSIDE;
+      title.textContent = translate(lang, 'samples.title', { models: samplesPhrase(samples, lang) });
+      sentence.textContent = translate(lang, samples.distribution === 'corners' ? 'samples.atCorners' : 'samples.inside');
     },
   };
 }
