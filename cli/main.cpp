@@ -15,6 +15,7 @@
 #include "number.hpp"
 #include "report.hpp"
 #include "seed_example.hpp"
+#include "sweep.hpp"
 #include "trajectory.hpp"
 
 namespace {
@@ -26,6 +27,8 @@ constexpr const char* kUsage = R"(Usage:
   accel-bounds --certified [box] [state] [--json]   bounds that contain the exact real values
   accel-bounds [--certified] --batch   JSON Lines on stdin -> one JSON line per input line on stdout
   accel-bounds --trajectory FILE [box]   CSV samples v,a_des -> their bounds as CSV (FILE - is stdin)
+  accel-bounds [--certified] --sweep aDes|v [--sweep-from X --sweep-to X --sweep-points N] [box] [state]
+                              the band over a_des (at v) or over v (at a_des) as CSV
   accel-bounds --example      the lesson's Python example output
   accel-bounds --help
 
@@ -68,6 +71,12 @@ every sample, under the nominal command and the box given by the box flags.
 The file's errors name the line; the bound's name the sample: sample i is on
 line i + 2.
 
+--sweep writes a_des,a_min,a_max (or v,a_min,a_max) at --sweep-points evenly
+spaced points from --sweep-from to --sweep-to (defaults -2, 2, 201) and at the
+kinks between them, where the band's slope changes: straight lines between the
+points draw it exactly. Over v the kinks are v = 0, where the damping term's
+extreme switches ends, and the speeds where N_min or N_max crosses zero.
+
 Every number is read as its nearest double in plain mode; one beyond the
 largest double is refused by the rule it breaks, and a nonzero one closer to
 0 than the smallest (1e-400) is refused as such rather than read as 0. Each
@@ -105,6 +114,9 @@ struct Options {
   bool json = false;
   bool certified = false;
   std::optional<std::string> trajectory;  // the CSV file, - for stdin
+  std::optional<std::string> sweep;       // aDes or v
+  std::map<std::string, double> sweep_range{
+      {"--sweep-from", -2}, {"--sweep-to", 2}, {"--sweep-points", 201}};
 };
 
 // Set by main once the options are read: whether the case's errors go to
@@ -267,6 +279,34 @@ int run_trajectory(const Options& options) {
   return usage_error(error);
 }
 
+int run_sweep(const Options& options) {
+  const auto axis = cli::sweep_axis(*options.sweep);
+  if (!axis.ok()) return usage_error(axis.input_error());
+  if (!options.selection.empty() || options.json) {
+    return usage_error("--sweep takes the box and state options and its range only");
+  }
+  const auto points = sweep_points(options.sweep_range.at("--sweep-points"));
+  if (!points.ok()) return usage_error(points.input_error());
+  const SweepRange range{options.sweep_range.at("--sweep-from"),
+                         options.sweep_range.at("--sweep-to"), points.value()};
+  ParameterTexts texts = with_defaults(options.parameters);
+  // The swept quantity's own value is not used: the sweep sets it.
+  if (axis.value() == cli::SweepAxis::a_des) texts.erase("aDes");
+  Result<std::string> out = std::string();
+  if (options.certified) {
+    const auto parameters = certified_parameters(texts);
+    if (!parameters.ok()) return usage_error(parameters.input_error());
+    out = cli::certified_sweep_csv(parameters.value(), axis.value(), range);
+  } else {
+    texts.try_emplace("aDes", "0");
+    const auto parameters = plain_parameters(texts);
+    if (!parameters.ok()) return usage_error(parameters.input_error());
+    out = cli::sweep_csv(parameters.value(), axis.value(), range);
+  }
+  if (!out.ok()) return usage_error(out.input_error());
+  return print(out.value());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -296,6 +336,18 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) return usage_error("--trajectory expects a file name (- for stdin)");
       if (options.trajectory) return usage_error("--trajectory is given twice; give it once");
       options.trajectory = argv[++i];
+      continue;
+    }
+    if (arg == "--sweep") {
+      if (i + 1 >= argc) return usage_error("--sweep expects aDes or v");
+      options.sweep = argv[++i];
+      continue;
+    }
+    if (options.sweep_range.count(std::string(arg))) {
+      if (i + 1 >= argc) return usage_error(std::string(arg) + " expects a number");
+      const auto value = flag_number(arg, argv[++i]);
+      if (!value.ok()) return usage_error(value.input_error());
+      options.sweep_range[std::string(arg)] = value.value();
       continue;
     }
     std::optional<std::string_view> key;
@@ -352,6 +404,7 @@ int main(int argc, char** argv) {
     return print(cli::seed_example_output());
   }
   if (options.trajectory) return run_trajectory(options);
+  if (options.sweep) return run_sweep(options);
   // The case's own errors, not the options', are the --json output then.
   json_errors = options.json;
   return options.certified ? run_certified(options) : run_single(options);

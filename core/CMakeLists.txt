@@ -9,6 +9,8 @@ add_library(accel_core
   src/number_text.cpp
   src/parameters.cpp
   src/request_grid.cpp
+  src/model_samples.cpp
   src/trajectory.cpp
+  src/velocity_sweep.cpp
 )
 target_include_directories(accel_core PUBLIC include)

@@ -176,8 +176,9 @@ async function keyboardWalk(page) {
     } else if (stop.type === 'number') {
       const key = stop.id.replace(/^lab-|-box$/g, '');
       const start = (await state(page))[key];
+      const step = Number(await page.$eval(`#${stop.id}`, (box) => box.step));
       await page.keyboard.press('ArrowUp');
-      assert.equal((await state(page))[key], start + 0.5, `${key} ArrowUp`);
+      assert.equal((await state(page))[key], start + step, `${key} ArrowUp`);
       await page.keyboard.press('ArrowDown');
       assert.equal((await state(page))[key], start, `${key} ArrowDown`);
     } else if (stop.type === 'radio') {
@@ -189,6 +190,36 @@ async function keyboardWalk(page) {
       stops.push(next);
       await page.keyboard.press('ArrowUp');
       assert.deepEqual(await state(page), before);
+    } else if (stop.id === 'lab-language') {
+      // The language menu: its own tests switch it (share-dialog.test.mjs).
+    } else if (stop.tag === 'SELECT') {
+      // A menu: the arrows pick the next choice and back.
+      const key = stop.id.replace(/^lab-|-menu$/g, '');
+      const start = (await state(page))[key];
+      // From the last choice (a preset may have picked it), up and back down.
+      const last = await page.$eval(`#${stop.id}`, (menu) => menu.selectedIndex === menu.options.length - 1);
+      const [there, back] = last ? ['ArrowUp', 'ArrowDown'] : ['ArrowDown', 'ArrowUp'];
+      await page.keyboard.press(there);
+      assert.notEqual((await state(page))[key], start, `${key} ${there}`);
+      await page.keyboard.press(back);
+      assert.equal((await state(page))[key], start, `${key} ${back}`);
+    } else if (stop.id === 'lab-yLock-switch') {
+      await page.keyboard.press('Space');
+      assert.equal((await state(page)).yLock, false, 'Space switches yLock off');
+      await page.keyboard.press('Space');
+      assert.equal((await state(page)).yLock, true, 'Space switches yLock on');
+    } else if (stop.text === 'Add 100 more') {
+      const before = (await state(page)).samples;
+      await page.keyboard.press('Enter');
+      assert.equal((await state(page)).samples, before + 100);
+      assert.match((await readouts(page))['sample-coverage'].text, /%$/);
+    } else if (stop.text === 'Pin this band') {
+      await page.keyboard.press('Enter');
+      assert.equal((await state(page)).pin.length, 1);
+      assert.equal((await readouts(page))['pinned-acceleration'].value, '0,0');
+    } else if (stop.text === 'Clear pins') {
+      await page.keyboard.press('Enter');
+      assert.deepEqual((await state(page)).pin, []);
     } else if (stop.type === 'checkbox') {
       // The certified switch: Space turns it on, and off again.
       await page.keyboard.press('Space');
@@ -207,11 +238,9 @@ async function keyboardWalk(page) {
     } else if (stop.text === 'Reset everything') {
       await page.keyboard.press('Space');
       const { preset, ...reset } = await state(page);
-      assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, actualJ: null, actualB: null,
-        actualD: null, certified: false, hide: [], lock: [], lang: 'en' });
-    } else if (stop.tag === 'SELECT') {
-      // The language menu: its own tests switch it (i18n.test.mjs).
-      assert.equal(stop.id, 'lab-language');
+      assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, vFrom: -2, vTo: 2, actualJ: null,
+        actualB: null, actualD: null, certified: false, hide: [], samples: 0, sampleSeed: 1, sampleDist: 'uniform',
+        sweep: 'aDes', pin: [], yLock: true, lock: [], lang: 'en' });
     } else if (stop.text === 'Fullscreen') {
       await page.keyboard.press('Enter');
       await page.waitForFunction(() => document.fullscreenElement?.matches('.accel-lab'));

@@ -115,7 +115,8 @@ test('the dialog is a modal dialog that takes focus and gives it back; its link 
   const options = JSON.parse(mount.match(/mountLab\(document\.getElementById\('accel-lab'\), (\{[\s\S]*\})\);/)[1]);
   const { controls, ...rest } = options;
   assert.deepEqual(rest, { preset: 'negative-acceleration', sJ: -1, hide: ['band'], lock: ['aDes'], lang: 'de', embed: true,
-    presets: ['default-example', 'negative-acceleration', 'zero-acceleration-command', 'inertia-uncertainty-only'], theme: 'dark' });
+    presets: ['default-example', 'negative-acceleration', 'zero-acceleration-command', 'inertia-uncertainty-only',
+      'damping-error-vanishes-at-rest'], theme: 'dark' });
   const quantities = (names) => names.filter((name) => name in fixtures.defaults || ['sJ', 'sB', 'sD'].includes(name)).sort();
   assert.deepEqual(quantities(controls), quantities(previewed.controls));
   assert.equal(controls.includes('jHat'), false);
@@ -234,7 +235,8 @@ function englishRuns(other) {
 }
 
 test('the language menu switches every word at run time and keeps the state; no English is left', EVERY_ENGINE, async () => {
-  const page = await openLab(both.lab, '?preset=negative-acceleration&hide=candidates&lock=rJ');
+  // With sampled models and a pin, so their words are checked too.
+  const page = await openLab(both.lab, '?preset=negative-acceleration&hide=candidates&lock=rJ&samples=50&pin=default-example');
   const before = await state(page);
   for (const lang of Object.keys(LANGUAGES).filter((code) => code !== 'en')) {
     const t = (key) => LANGUAGES[lang].messages[key];

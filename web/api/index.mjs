@@ -57,10 +57,13 @@ export async function loadCore(options = {}) {
       const { numbers, given, texts, certified } = read.parameters(params, withCertified);
       return unwrap(module.bounds(numbers, given, texts, certified));
     },
+    // The band over a_des at the parameters' v, or with range.over = 'v' over
+    // v at their aDes (then { v, lo, hi, nominal, selected }).
     sweep(params, range) {
       const { numbers, given, texts, certified } = read.parameters(params, withCertified);
       const sweep = read.sweep(range);
-      return unwrap(module.sweep(numbers, given, texts, certified, sweep.range, sweep.model));
+      const swept = sweep.over === 'v' ? module.velocitySweep : module.sweep;
+      return unwrap(swept(numbers, given, texts, certified, sweep.range, sweep.model));
     },
     actual(params, model) {
       const { numbers, given } = read.parameters(params);
@@ -74,6 +77,17 @@ export async function loadCore(options = {}) {
       const { numbers, given } = read.parameters(params);
       const { v, aDes } = read.samples(samples);
       return unwrap(module.trajectory(numbers, given, v, aDes));
+    },
+    // Random models of the box (SplitMix64 from seed; uniform, corners or
+    // normal) and, at each state (v[i], aDes[i]) under the nominal command,
+    // their accelerations (acceleration[i * count + m]), the range they reach
+    // (sampledLo, sampledHi), the band (bandLo, bandHi) and the share of its
+    // width they cover (coverage). The same models in Node and every browser.
+    sampleModels(params, spec, states) {
+      const { numbers, given } = read.parameters(params);
+      const { numbers: countAndSeed, distribution } = read.sampleSpec(spec);
+      const { v, aDes } = read.samples(states, 'states');
+      return unwrap(module.samples(numbers, given, countAndSeed, distribution, v, aDes));
     },
     // A certified end printed with `decimals` digits, rounded down or up.
     formatDown(value, decimals) {

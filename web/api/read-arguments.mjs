@@ -39,11 +39,11 @@ function checkKeys(object, unknown, isKnown) {
   for (const key of Object.keys(object)) if (!isKnown(key)) fail(`${unknown} ${key}`, [key]);
 }
 
-// The numbers under keys, in their order, every key required; also is a key
-// allowed besides them.
-function numbersOf(object, name, keys, also) {
+// The numbers under keys, in their order, every key required; also are the
+// keys allowed besides them.
+function numbersOf(object, name, keys, also = []) {
   checkObject(object, name);
-  checkKeys(object, `unknown ${name} key`, (key) => key === also || keys.includes(key));
+  checkKeys(object, `unknown ${name} key`, (key) => also.includes(key) || keys.includes(key));
   return Float64Array.from(keys, (key) => {
     const value = object[key];
     if (value === undefined) fail(`missing ${name} key ${key}`, [key]);
@@ -116,21 +116,37 @@ export function createReader(parameterKeys) {
 
   return {
     parameters,
-    // { range: [from, to, points], model: [j, b, d] or undefined }
+    // { range: [from, to, points], model: [j, b, d] or undefined, over: 'aDes' or 'v' }
     sweep(range) {
-      const numbers = numbersOf(range, 'sweep', ['from', 'to', 'points'], 'model');
-      const { model } = range;
-      return { range: numbers, model: model === undefined ? undefined : numbersOf(model, 'model', ['j', 'b', 'd']) };
+      const numbers = numbersOf(range, 'sweep', ['from', 'to', 'points'], ['model', 'over']);
+      const { model, over = 'aDes' } = range;
+      if (over !== 'aDes' && over !== 'v') fail(`sweep over must be 'aDes' or 'v', got ${typeName(over) === 'string' ? `'${over.slice(0, 40)}'` : typeName(over)}`, ['over']);
+      return { range: numbers, model: model === undefined ? undefined : numbersOf(model, 'model', ['j', 'b', 'd']), over };
     },
     model: (model) => numbersOf(model, 'model', ['j', 'b', 'd']),
     position: (position) => numbersOf(position, 'position', ['sJ', 'sB', 'sD']),
-    samples(samples) {
-      checkObject(samples, 'samples');
-      checkKeys(samples, 'unknown samples key', (key) => key === 'v' || key === 'aDes');
+    // A trajectory's samples, or the states sampleModels evaluates at (name 'states').
+    samples(samples, name = 'samples') {
+      checkObject(samples, name);
+      checkKeys(samples, `unknown ${name} key`, (key) => key === 'v' || key === 'aDes');
       const { v, aDes } = samples;
-      if (v === undefined) fail('missing samples key v', ['v']);
-      if (aDes === undefined) fail('missing samples key aDes', ['aDes']);
-      return { v: samplesOf(v, 'samples v', 'v'), aDes: samplesOf(aDes, 'samples aDes', 'aDes') };
+      if (v === undefined) fail(`missing ${name} key v`, ['v']);
+      if (aDes === undefined) fail(`missing ${name} key aDes`, ['aDes']);
+      return { v: samplesOf(v, `${name} v`, 'v'), aDes: samplesOf(aDes, `${name} aDes`, 'aDes') };
+    },
+    // sampleModels' { samples, sampleSeed, sampleDist } (the lab's keys) as
+    // [count, seed] and the distribution's name; the core checks their values.
+    sampleSpec(spec) {
+      const keys = ['samples', 'sampleSeed', 'sampleDist'];
+      checkObject(spec, 'sample spec');
+      checkKeys(spec, 'unknown sample spec key', (key) => keys.includes(key));
+      const { samples, sampleSeed = 0, sampleDist = 'uniform' } = spec;
+      if (typeof samples !== 'number') fail(`samples must be a number, got ${typeName(samples)}`, ['samples']);
+      if (typeof sampleSeed !== 'number') fail(`sampleSeed must be a number, got ${typeName(sampleSeed)}`, ['sampleSeed']);
+      if (typeof sampleDist !== 'string' || sampleDist.length > 40) {
+        fail(`sampleDist must be uniform, corners or normal, got ${typeName(sampleDist)}`, ['sampleDist']);
+      }
+      return { numbers: Float64Array.of(samples, sampleSeed), distribution: sampleDist };
     },
     // The arguments of formatDown and formatUp; the binding checks that decimals is a small integer.
     formatting(value, decimals) {

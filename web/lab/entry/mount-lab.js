@@ -16,8 +16,11 @@ import { showNote } from '../views/note.js';
 import { CONTROL_NAMES, DEFAULT_VIEW } from '../state/option-schema.js';
 import { applyState, publicState, readOptions } from '../state/options.js';
 import { createPlotTable } from '../views/plot-table.js';
-import { ACTUAL_KEYS, QUANTITIES } from '../state/quantities.js';
+import { ACTUAL_KEYS, QUANTITIES, SAMPLE_KEYS } from '../state/quantities.js';
 import { createReadouts } from '../views/readouts.js';
+import { createMenus } from '../views/menus.js';
+import { createPinControls, createPinReadouts } from '../views/pin-readouts.js';
+import { createMoreSamples, createSampleReadouts } from '../views/sample-readouts.js';
 import { createState } from '../state/state.js';
 import { createSwitches } from '../views/switches.js';
 import { createLabMarkup } from '../views/template.js';
@@ -38,8 +41,10 @@ const CONTROL_GROUPS = {
   'box-controls': ['jHat', 'rJ', 'bHat', 'rB', 'dMax'],
   'command-controls': ['v', 'aDes'],
   'sweep-controls': ['aFrom', 'aTo'],
+  'v-sweep-controls': ['vFrom', 'vTo'],
   'position-controls': ['sJ', 'sB', 'sD'],
   'actual-controls': ACTUAL_KEYS,
+  'sample-controls': SAMPLE_KEYS,
 };
 
 const mountedIds = new Set();
@@ -66,10 +71,12 @@ function removeUnshown(root, view) {
 // Then every group and panel left with no control, so no empty frame or
 // stray heading remains, and marks the layout the CSS should use.
 function removeEmpty(root, view) {
-  const empty = (element) => !element.querySelector('.control, .switch, .position, .reset');
+  const empty = (element) => !element.querySelector('.control, .switch, .position, .reset, .menu, .more-samples');
   for (const group of [...root.querySelectorAll('[data-group]')].reverse()) if (empty(group)) group.remove();
   const controls = root.querySelector('[data-part="controls-panel"]');
   if (empty(controls)) controls.remove();
+  const tools = root.querySelector('[data-part="figure-tools"]');
+  if (tools.children.length === 0) tools.remove();
   root.classList.toggle('is-embed', view.embed);
   root.classList.toggle('no-controls', !root.contains(controls));
   root.classList.toggle('no-presets', view.presets.length === 0);
@@ -124,6 +131,10 @@ export async function mountLab(element, options = {}) {
     if (slug) events.applyingPreset(slug, 'button', () => {});
   });
   const switches = createSwitches(part, studentState);
+  const menus = createMenus(part, studentState);
+  const moreSamples = createMoreSamples(part('more-samples'), studentState);
+  let latest = null;
+  const pinControls = createPinControls({ pin: part('pin'), clear: part('clear-pins') }, studentState, () => Boolean(latest?.result.sweep));
   removeEmpty(root, view);
   const stopTheme = followTheme(root, themeOf(view), () => chart.repaint());
   const lockView = createLockView(root, idFor);
@@ -142,6 +153,11 @@ export async function mountLab(element, options = {}) {
     part('plot-caption').focus();
   });
   const readouts = createReadouts(part('readouts'));
+  const pinReadouts = createPinReadouts({ group: part('pin-readouts'), list: part('pin-list') });
+  const sampleReadouts = createSampleReadouts({
+    group: part('sample-readouts'), title: part('sample-title'), sentence: part('sample-note'), legend: part('sample-legend'),
+    range: root.querySelector('[data-readout="sampled-range"]'), coverage: root.querySelector('[data-readout="sample-coverage"]'),
+  });
   const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table'), bandWords: part('data-band') });
   const announcer = createAnnouncer(part('announcer'));
   const link = () => new URL(queryFor(state.get(), view), base).href;
@@ -150,7 +166,6 @@ export async function mountLab(element, options = {}) {
   const fullLink = () => new URL(queryFor(state.get(), { ...view, embed: false, controls: DEFAULT_VIEW.controls,
     presets: DEFAULT_VIEW.presets, theme: null, events: false }), base).href;
   if (part('share')) createShareDialog(part('share'), { idFor, root, base, state: state.get, view, words });
-  let latest = null;
   const actions = part('actions') && createActions({
     container: part('actions'),
     copyLink: part('copy-link'),
@@ -176,6 +191,9 @@ export async function mountLab(element, options = {}) {
   controls.sync(state.get());
   choices.sync(state.get());
   switches.sync(state.get());
+  menus.sync(state.get());
+  moreSamples.sync(state.get());
+  pinControls.sync(state.get());
   renderWords(state.get());
   actions?.render({});
 
@@ -196,9 +214,15 @@ export async function mountLab(element, options = {}) {
     controls.sync(current);
     choices.sync(current);
     switches.sync(current);
+    menus.sync(current);
+    moreSamples.sync(current);
+    pinControls.sync(current);
     waiting.render(current.hide, current.lang);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
     readouts.render(result);
+    sampleReadouts.render(result);
+    pinReadouts.render(result);
+    part('pin-legend').hidden = !result.pins?.length;
     table.render(result);
     actions?.render(result);
     announcer.render(result);
@@ -250,6 +274,14 @@ export async function mountLab(element, options = {}) {
       return events.on(event, event === 'change' ? () => listener(handle.getState()) : listener);
     },
     link,
+    // The sampled models as drawn (copies), or null: their accelerations at
+    // the sweep's two ends and at the request, their range and coverage there.
+    sampledModels() {
+      const samples = latest?.result.samples;
+      if (!samples) return null;
+      const { atFrom, atTo, atRequest, range, band } = samples;
+      return { ...samples, atFrom: atFrom.slice(), atTo: atTo.slice(), atRequest: atRequest.slice(), range: [...range], band: [...band] };
+    },
     destroy() {
       if (destroyed) return;
       destroyed = true;

@@ -24,14 +24,23 @@ const LEGEND = [
 
 // Chart.js styles a point-style legend item like the dataset's points, which
 // have no dashes; the nominal line's dash comes from the dataset itself.
-const legendLabels = ({ shown, lang }) => (chart) => {
+// The sampled models are no dataset (sampled-models-plot.js): their item is drawn as a thin line.
+const legendLabels = ({ shown, samples, pins = [], lang }) => (chart) => {
   const items = Legend.defaults.labels.generateLabels(chart);
-  return LEGEND.filter(({ part }) => !part || shown[part]).map(({ label, key, pointStyle }) => ({
+  const labels = LEGEND.filter(({ part }) => !part || shown[part]).map(({ label, key, pointStyle }) => ({
     ...items.find((item) => item.text === label),
     lineDash: chart.data.datasets.find((set) => set.label === label).borderDash,
     text: plainText(translate(lang, key)),
     pointStyle,
   }));
+  const color = chart.options.plugins.sampledModels.color;
+  const sampled = { text: plainText(translate(lang, 'legend.sampled')), pointStyle: 'line', strokeStyle: color, fillStyle: color, lineWidth: 1.5 };
+  const pinColor = chart.options.plugins.pinnedBands.color;
+  const pinned = { text: plainText(translate(lang, 'figure.pinned')), pointStyle: 'line', strokeStyle: pinColor,
+    fillStyle: pinColor, lineWidth: 2, lineDash: [2, 3] };
+  const extra = [samples && sampled, pins.length > 0 && pinned].filter(Boolean);
+  const ends = labels.findIndex(({ pointStyle }) => pointStyle === 'circle');
+  return ends < 0 ? [...labels, ...extra] : [...labels.slice(0, ends), ...extra, ...labels.slice(ends)];
 };
 
 // The case under the title, centred, one line each: a layout box of the

@@ -3,9 +3,10 @@
 // Only the host unlocks them, through the mount API (unlock, setState with
 // lock); a handle's setState that would change a locked value is refused
 // with a TypeError naming it, so a host's bug is not silently ignored.
-import { ACTUAL_KEYS, FLAG_KEYS, NUMBER_KEYS } from './quantities.js';
+import { ACTUAL_KEYS, NUMBER_KEYS, SWITCH_KEYS } from './quantities.js';
 
-export const LOCKABLE = Object.freeze([...NUMBER_KEYS, ...ACTUAL_KEYS, ...FLAG_KEYS]);
+// The numbers, the switches, the two menus and the pins (Pin this band, Clear pins).
+export const LOCKABLE = Object.freeze([...NUMBER_KEYS, ...ACTUAL_KEYS, ...SWITCH_KEYS, 'sampleDist', 'sweep', 'pin']);
 
 // What the student's own inputs may not change besides the locked values:
 // the language and the locks themselves (a reset keeps both).

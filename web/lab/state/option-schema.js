@@ -7,10 +7,11 @@
 // link parameters to it. A part (the named positions, the reset, ...) is no
 // option but a name controls= takes.
 import { HIDEABLE_PARTS } from './hidden-parts.js';
+import { SWEEP_AXES } from './sweep-axis.js';
 import { LANGUAGE_CODES } from './i18n.js';
 import { LOCKABLE } from './locks.js';
 import { PRESETS, presetSlug } from './presets.js';
-import { ACTUAL_KEYS, FLAG_KEYS, INITIAL_STATE, NUMBER_KEYS } from './quantities.js';
+import { ACTUAL_KEYS, INITIAL_STATE, NUMBER_KEYS, SAMPLE_DISTRIBUTIONS, SWITCH_KEYS } from './quantities.js';
 
 const EVERYWHERE = Object.freeze(['url', 'mount', 'controls']);
 const LINK_AND_MOUNT = Object.freeze(['url', 'mount']);
@@ -22,10 +23,13 @@ const CONTROLLED = [
   ...NUMBER_KEYS.map((name) => stateOption(name, 'number')),
   // null: the component follows the selected position (actual-model.js).
   ...ACTUAL_KEYS.map((name) => stateOption(name, 'number or null')),
-  ...FLAG_KEYS.map((name) => stateOption(name, 'boolean')),
+  ...SWITCH_KEYS.map((name) => stateOption(name, 'boolean')),
+  { ...stateOption('sampleDist', 'choice'), values: SAMPLE_DISTRIBUTIONS },
+  { ...stateOption('sweep', 'choice'), values: SWEEP_AXES },
   // The named positions of the selected model, the reset button, the actions
-  // (copy link, downloads) and the Reveal button, shown while a part is hidden.
-  ...['positions', 'reset', 'actions', 'reveal'].map((name) => ({ name, type: 'part', in: ['controls'] })),
+  // (copy link, downloads), the Reveal button, shown while a part is hidden,
+  // "Add 100 more" sampled models, and Pin this band with Clear pins.
+  ...['positions', 'reset', 'actions', 'reveal', 'more-samples', 'pins'].map((name) => ({ name, type: 'part', in: ['controls'] })),
 ];
 export const CONTROL_NAMES = Object.freeze(CONTROLLED.map(({ name }) => name));
 const PRESET_NAMES = Object.freeze(PRESETS.map(presetSlug));
@@ -35,6 +39,8 @@ export const OPTIONS = Object.freeze([
   // null is what getState() reports when no preset matches.
   { ...stateOption('preset', 'preset', LINK_AND_MOUNT), default: null, values: PRESET_NAMES },
   { ...stateOption('hide', 'list', LINK_AND_MOUNT), values: HIDEABLE_PARTS },
+  // The pinned cases (pins.js), each the lesson's parameters.
+  stateOption('pin', 'pins', LINK_AND_MOUNT),
   // Shown read-only, for a task that fixes part of the case (locks.js).
   { ...stateOption('lock', 'list', LINK_AND_MOUNT), values: LOCKABLE },
   // Switched at run time by the language menu or setState, keeping the rest.

@@ -14,6 +14,9 @@ import { hatNodes } from './hats.js';
 import { bandText, quantityText, rangeText, sixDecimals } from './format.js';
 import { translator } from '../state/i18n.js';
 import { UNIT_TEXT } from '../state/quantities.js';
+import { sampledModelsPlot, setSampledModels } from './sampled-models-plot.js';
+import { pinnedBandsPlot, setPinnedBands } from './pinned-bands-plot.js';
+import { samplesSentence } from './sample-readouts.js';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title);
 
@@ -97,7 +100,7 @@ export function paletteOf(element) {
   const read = (name) => style.getPropertyValue(name).trim();
   return {
     band: read('--band'), bandFill: read('--band-fill'), nominal: read('--nominal'), selected: read('--selected'),
-    marker: read('--marker'), panel: read('--panel'), text: read('--text'), grid: read('--grid'), axis: read('--axis'),
+    sampled: read('--sampled'), pinned: read('--pinned'), marker: read('--marker'), panel: read('--panel'), text: read('--text'), grid: read('--grid'), axis: read('--axis'),
     font: style.fontFamily,
   };
 }
@@ -155,6 +158,8 @@ function paint({ data, options }, c) {
     scale.grid.color = (context) => (context.tick?.value === 0 ? c.axis : c.grid);
   }
   options.plugins.requestLine.color = c.marker;
+  options.plugins.sampledModels.color = c.sampled;
+  Object.assign(options.plugins.pinnedBands, { color: c.pinned, font: c.font });
 }
 
 function options({ plugins, ...extra }) {
@@ -178,6 +183,8 @@ function options({ plugins, ...extra }) {
       },
       legend: { display: false },
       requestLine: { x: null },
+      sampledModels: {},
+      pinnedBands: {},
       ...plugins,
     },
   };
@@ -231,10 +238,11 @@ export function shapeSentence({ certified, round, sweep, actual, shown, lang }) 
     const lines = t(selected ? 'chart.linesBoth' : 'chart.linesNominal');
     return t('chart.shapeHidden', { lines, hidden: hiddenClause(t, [bandName(t, certified)]) });
   }
-  const at = (i) => t('chart.at', { band: bandText(sweep.lo[i], sweep.hi[i], unit, round), value: quantityText(sweep.aDes[i], unit) });
+  const { axis } = sweep;
+  const at = (i) => t('chart.at', { band: bandText(sweep.lo[i], sweep.hi[i], unit, round), symbol: axis.symbol, value: quantityText(sweep.x[i], axis.unit) });
   let lines = t('chart.insideNominal');
   if (selected) lines = t(actual.insideBox ? 'chart.insideBoth' : 'chart.outsideSelected');
-  return t('chart.across', { band: bandName(t, certified), from: at(0), to: at(sweep.aDes.length - 1), lines });
+  return t('chart.across', { band: bandName(t, certified), from: at(0), to: at(sweep.x.length - 1), lines });
 }
 
 // A chart of the lab's datasets in palette; extra adds to its options and
@@ -242,7 +250,7 @@ export function shapeSentence({ certified, round, sweep, actual, shown, lang }) 
 // background).
 export function buildChart(canvas, palette, extra = {}, plugins = []) {
   Chart.defaults.font.family = palette.font;
-  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [requestLine, ...plugins] };
+  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [sampledModelsPlot, requestLine, pinnedBandsPlot, ...plugins] };
   paint(config, palette);
   return new Chart(canvas, config);
 }
@@ -260,18 +268,29 @@ export function plot(chart, result, state) {
   const sets = chart.data.datasets;
   for (const set of sets) set.data = [];
   chart.options.plugins.requestLine.x = null;
+  setSampledModels(chart, result.samples);
+  setPinnedBands(chart, result.pins ?? []);
   if (sweep) {
     const selected = sweep.selected && shown.selected;
-    const limits = niceLimits([sweep.nominal, ...(shown.band ? [sweep.lo, sweep.hi] : []), ...(selected ? [sweep.selected] : [])]);
-    sets[NOMINAL].data = toPoints(sweep.aDes, sweep.nominal);
+    // yLock holds the y-axis to the pins (and the nominal line), so it stays
+    // still while the student changes the lab and widths compare by eye.
+    const pinned = result.pins?.filter((pin) => pin.x) ?? [];
+    const locked = state.yLock && pinned.length > 0;
+    const limits = niceLimits(locked ? [sweep.nominal, ...pinned.flatMap((pin) => [pin.lo, pin.hi])]
+      : [sweep.nominal, ...(shown.band ? [sweep.lo, sweep.hi] : []), ...(selected ? [sweep.selected] : []), ...pinned.flatMap((pin) => [pin.lo, pin.hi])]);
+    // The current state on the swept axis: a_des, or v.
+    const now = state[sweep.axis.key];
+    sets[NOMINAL].data = toPoints(sweep.x, sweep.nominal);
     if (shown.band) {
-      sets[BAND_MIN].data = toEdgePoints(sweep.aDes, sweep.lo, limits);
-      sets[BAND_MAX].data = toEdgePoints(sweep.aDes, sweep.hi, limits);
-      sets[MARKER].data = toEdgePoints([state.aDes, state.aDes], bounds.acceleration, limits);
+      sets[BAND_MIN].data = toEdgePoints(sweep.x, sweep.lo, limits);
+      sets[BAND_MAX].data = toEdgePoints(sweep.x, sweep.hi, limits);
+      sets[MARKER].data = toEdgePoints([now, now], bounds.acceleration, limits);
     }
-    if (selected) sets[SELECTED].data = toPoints(sweep.aDes, sweep.selected);
-    chart.options.plugins.requestLine.x = state.aDes;
-    Object.assign(chart.options.scales.x, { min: sweep.aDes[0], max: sweep.aDes.at(-1) });
+    if (selected) sets[SELECTED].data = toPoints(sweep.x, sweep.selected);
+    chart.options.plugins.requestLine.x = now;
+    Object.assign(chart.options.scales.x, { min: sweep.x[0], max: sweep.x.at(-1) });
+    chart.options.scales.x.title.text = t(sweep.axis.titleKey, { unit: sweep.axis.unit });
+    chart.options.plugins.tooltip.callbacks.title = (items) => `${sweep.axis.symbol} = ${quantityText(items[0].parsed.x, sweep.axis.unit)}`;
     Object.assign(chart.options.scales.y, limits);
   }
   chart.update('none');
@@ -315,7 +334,7 @@ export function createChart(canvas, { emptyNote, captionText, description, legen
         span.append(...hatNodes(`${line} `));
         return span;
       }));
-      description.textContent = shapeSentence(result);
+      description.textContent = [shapeSentence(result), samplesSentence(result.samples, result.lang)].filter(Boolean).join(' ');
     },
     destroy() {
       scheme.removeEventListener('change', toScreen);

@@ -30,7 +30,7 @@ export function createLockView(root, idFor) {
     inputs.forEach((input) => mark(input, locked));
     const box = control.querySelector('input[type="number"]');
     if (box) box.readOnly = locked;
-    const id = idFor(`${control.dataset.key ?? 'certified'}-lock`);
+    const id = idFor(`${control.dataset.key ?? control.dataset.part}-lock`);
     let noteElement = root.querySelector(`[id="${id}"]`);
     if (locked && !noteElement) {
       noteElement = Object.assign(document.createElement('p'), { className: 'lock-note', id });
@@ -50,6 +50,20 @@ export function createLockView(root, idFor) {
       for (const control of root.querySelectorAll('.control[data-key]')) lockControl(control, state.lock.includes(control.dataset.key), note);
       const certified = root.querySelector('[data-part="certified"]');
       if (certified) lockControl(certified, state.lock.includes('certified'), note);
+      const yLock = root.querySelector('[data-part="yLock"]');
+      if (yLock) lockControl(yLock, state.lock.includes('yLock'), note);
+      // A menu cannot be held by aria-disabled: a locked one is disabled.
+      for (const menu of root.querySelectorAll('label.menu[data-part]')) {
+        const locked = state.lock.includes(menu.dataset.part);
+        lockControl(menu, locked, note);
+        menu.querySelector('select').disabled = locked;
+      }
+      for (const name of ['pin', 'clear-pins']) {
+        const button = root.querySelector(`[data-part="${name}"]`);
+        if (button) mark(button, state.lock.includes('pin'));
+      }
+      const more = root.querySelector('[data-part="more-samples"]');
+      if (more) mark(more, state.lock.includes('samples'));
       for (const button of root.querySelectorAll('button[data-preset]')) {
         mark(button, conflictsWithLocks(state, presetParameters(findPreset(button.dataset.preset))));
       }

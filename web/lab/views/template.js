@@ -53,8 +53,16 @@ const LAB = `
         <legend class="group-title">State and command</legend>
         <div class="control-list" data-part="command-controls"></div>
         <div class="sweep" data-group="sweep">
-          <p class="sweep-title">The plot sweeps a<sub>des</sub> over</p>
+          <label class="menu" data-part="sweep"><span>The plot sweeps</span>
+            <select id="sweep-menu">
+              <option value="aDes">the request a_des</option>
+              <option value="v">the velocity v</option>
+            </select>
+          </label>
+          <p class="sweep-title">a<sub>des</sub> over</p>
           <div class="control-list sweep-list" data-part="sweep-controls"></div>
+          <p class="sweep-title">v over</p>
+          <div class="control-list sweep-list" data-part="v-sweep-controls"></div>
         </div>
       </fieldset>
 
@@ -65,6 +73,22 @@ const LAB = `
         <div class="control-list" data-part="position-controls"></div>
         <p class="hint" data-part="actual-hint">Or type J, B or d to choose any model, even one outside the box; an empty box follows its position, and a named position clears them.</p>
         <div class="control-list" data-part="actual-controls"></div>
+      </fieldset>
+
+      <fieldset class="group" data-group="samples">
+        <legend class="group-title">Sample models</legend>
+        <p class="hint">Random models from the box, drawn under the band by the core’s seeded generator (SplitMix64): a seed gives the same models everywhere. 0 models is off.</p>
+        <div class="control-list" data-part="sample-controls"></div>
+        <div class="sample-choices">
+          <label class="menu" data-part="sampleDist"><span>Distribution</span>
+            <select id="sampleDist-menu">
+              <option value="uniform">uniform in the box</option>
+              <option value="corners">only the box’s corners</option>
+              <option value="normal">normal, half-width = 2σ</option>
+            </select>
+          </label>
+          <button type="button" class="more-samples" data-part="more-samples" data-action="add-samples">Add 100 more</button>
+        </div>
       </fieldset>
 
       <button type="button" class="reset" data-part="reset">Reset everything</button>
@@ -81,6 +105,8 @@ const LAB = `
         <li data-shows="band"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><rect class="swatch-band" x="0.75" y="2" width="26.5" height="10"/></svg><span>allowed band [a<sub>min</sub>, a<sub>max</sub>]</span></li>
         <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-nominal" x1="0" y1="7" x2="28" y2="7"/></svg><span>nominal prediction a = a<sub>des</sub></span></li>
         <li data-shows="selected"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-selected" x1="0" y1="7" x2="28" y2="7"/><path class="swatch-selected-point" d="M14 2.5 L18.5 7 L14 11.5 L9.5 7 Z"/></svg><span>selected actual model</span></li>
+        <li data-part="sample-legend" hidden><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-sampled" x1="0" y1="10" x2="28" y2="3"/><line class="swatch-sampled" x1="0" y1="5" x2="28" y2="11"/></svg><span>sampled models (not a bound)</span></li>
+        <li data-part="pin-legend" hidden><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-pinned" x1="0" y1="3" x2="28" y2="3"/><line class="swatch-pinned" x1="0" y1="11" x2="28" y2="11"/></svg><span>pinned band, numbered</span></li>
         <li data-shows="band"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><circle class="swatch-marker" cx="14" cy="7" r="4.5"/></svg><span>band ends at the current a<sub>des</sub></span></li>
       </ul>
       <div class="plot-frame">
@@ -93,13 +119,23 @@ const LAB = `
       <p class="note is-error" data-part="global-error" role="alert" hidden></p>
     </div>
 
-    <div class="actions" data-part="actions" role="group" aria-label="Share and export">
-      <button type="button" data-part="copy-link">Copy link</button>
-      <button type="button" data-part="share" data-action="share" aria-haspopup="dialog">Share and embed…</button>
-      <button type="button" data-part="download-png">Download PNG</button>
-      <button type="button" data-part="download-csv">Download CSV</button>
-      <p class="actions-status" data-part="actions-status" role="status"></p>
-      <input class="link-field" data-part="link-field" type="text" readonly aria-label="Link to this setup" hidden>
+    <div class="figure-tools" data-part="figure-tools">
+      <div class="actions" data-part="actions" role="group" aria-label="Share and export">
+        <button type="button" data-part="copy-link">Copy link</button>
+        <button type="button" data-part="share" data-action="share" aria-haspopup="dialog">Share and embed…</button>
+        <button type="button" data-part="download-png">Download PNG</button>
+        <button type="button" data-part="download-csv">Download CSV</button>
+        <p class="actions-status" data-part="actions-status" role="status"></p>
+        <input class="link-field" data-part="link-field" type="text" readonly aria-label="Link to this setup" hidden>
+      </div>
+      <div class="pins" data-part="pins" role="group" aria-label="Pinned bands">
+        <button type="button" data-part="pin" data-action="pin">Pin this band</button>
+        <button type="button" data-part="clear-pins" data-action="clear-pins">Clear pins</button>
+        <label class="switch" data-part="yLock">
+          <input type="checkbox" role="switch" id="yLock-switch">
+          <span>Hold the y-axis to the pins</span>
+        </label>
+      </div>
     </div>
 
     <div class="panel readouts" data-part="readouts">
@@ -113,6 +149,20 @@ const LAB = `
           <div class="readout"><dt>Worst absolute error</dt><dd data-readout="worst-error"></dd></div>
         </dl>
         <p class="note certified-note" data-part="certified-note" role="status" hidden></p>
+      </div>
+
+      <div class="readout-group samples-group" data-part="sample-readouts" hidden>
+        <h3 class="readout-subtitle" data-part="sample-title">Sampled models</h3>
+        <dl class="readout-list">
+          <div class="readout is-sampled"><dt>Sampled range at a<sub>des</sub></dt><dd data-readout="sampled-range"></dd></div>
+          <div class="readout"><dt>Share of the band’s width covered</dt><dd data-readout="sample-coverage"></dd></div>
+        </dl>
+        <p class="sample-note" data-part="sample-note"></p>
+      </div>
+
+      <div class="readout-group pins-group" data-part="pin-readouts" hidden>
+        <h3 class="readout-subtitle">Pinned bands at the current state</h3>
+        <ol class="pin-list" data-part="pin-list"></ol>
       </div>
 
       <div class="readout-group" data-shows="selected">
