@@ -48,7 +48,7 @@ test('no axe violations: the default view, every preset, certified, a broken rul
   await page.close();
 });
 
-test('no axe violations on a phone, in embed mode, in dark mode and certified', async () => {
+test('no axe violations on a phone, in embed mode, in dark mode, certified, with samples, pins and the velocity sweep', async () => {
   const views = [
     ['phone', '', { viewport: VIEWPORTS.phone }],
     ['embed', '?embed=1', { viewport: VIEWPORTS.phone }],
@@ -57,6 +57,9 @@ test('no axe violations on a phone, in embed mode, in dark mode and certified', 
     ['certified, phone', '?certified=1', { viewport: VIEWPORTS.phone }],
     ['certified, dark, ends not the nearest doubles', '?certified=1&aDes=1e300&v=1e-300', { colorScheme: 'dark' }],
     ['certified embed with its switch', '?embed=1&certified=1&controls=aDes,certified', { viewport: VIEWPORTS.phone }],
+    ['sampled models and two pins', '?samples=2000&sampleDist=normal&pin=default-example,negative-acceleration', {}],
+    ['the band across velocity, sampled, dark phone', '?sweep=v&samples=300&pin=default-example',
+      { viewport: VIEWPORTS.phone, colorScheme: 'dark' }],
   ];
   for (const [name, path, options] of views) {
     const page = await openLab(lab, path, options);
