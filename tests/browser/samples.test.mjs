@@ -91,7 +91,7 @@ test('a broken spec: the core\'s message beside its control, a bad link value ig
 test('hide=band holds the samples back with the band', EVERY_ENGINE, async () => {
   const page = await openLab(lab, '?samples=500&hide=band');
   assert.equal(await page.evaluate(() => window.accelLab.sampledModels()), null);
-  assert.equal(await page.isHidden('[data-part="sample-readouts"]'), true);
+  assert.equal(await page.isVisible('[data-part="sample-readouts"]'), false);
   await page.close();
 });
 
