@@ -5,7 +5,9 @@
 // EVERY_ENGINE, and with --all those marked PORTABLE (in the files that have
 // EVERY_ENGINE tests; their other tests say why they are Chromium-only).
 // Firefox and WebKit are started once for the run, and each file attaches to
-// them. Build first (scripts/build.sh); the browsers come from
+// them, one file at a time. Chromium's files each start their own browser and
+// mostly wait on it (about half a core each), so three run at once, the
+// longest first. Build first (scripts/build.sh); the browsers come from
 // scripts/ensure-deps.sh.
 import { spawnSync } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
@@ -31,12 +33,17 @@ const every = readdirSync(join(ROOT, TESTS)).filter((name) => name.endsWith('.te
 const inSubset = (file) => readFileSync(join(ROOT, file), 'utf8').includes('EVERY_ENGINE');
 const files = named.length ? named : every.filter((file) => engine === 'chromium' || inSubset(file));
 
+// The longest files first, so that running three at once ends together.
+const LONGEST = ['fuzz', 'accessibility', 'certified', 'lesson', 'errors', 'hide-reveal'].map((name) => join(TESTS, `${name}.test.mjs`));
+const ordered = [...LONGEST.filter((file) => files.includes(file)), ...files.filter((file) => !LONGEST.includes(file))];
+const concurrency = engine === 'chromium' ? 3 : 1;
+
 const started = Date.now();
 const { share } = await import(`../tests/browser/engines/${engine}.mjs`);
 const shared = share ? await share() : { env: {}, close() {} };
 let run;
 try {
-  run = spawnSync(process.execPath, ['--test', '--test-concurrency=1', ...files],
+  run = spawnSync(process.execPath, ['--test', `--test-concurrency=${concurrency}`, ...ordered],
     { cwd: ROOT, stdio: 'inherit', env: { ...process.env, ...shared.env, ...all, ENGINE: engine } });
 } finally {
   await shared.close();
