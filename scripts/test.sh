@@ -37,19 +37,18 @@ bash scripts/fuzz.sh
 section "Node tests (JS API)"
 npm run --silent test:node
 
-section "Browser tests (Chromium)"
-npm run --silent test:browser
-
-# The engine subset (tests marked EVERY_ENGINE) in the other two engines, side
-# by side: each mostly waits on its own browser. Each engine's output is kept
-# whole and printed after both end.
-section "Browser tests, engine subset (Firefox ESR and WebKitGTK, side by side)"
+# Chromium runs every browser test; Firefox and WebKit the engine subset
+# (tests marked EVERY_ENGINE). The three run side by side: their tests mostly
+# wait on their browsers. Chromium's output is printed as it comes; the other
+# two engines' is kept whole and printed after all three end.
+section "Browser tests (Chromium; Firefox ESR and WebKitGTK subsets side by side)"
 status=0
 pids=()
 for engine in firefox webkit; do
   npm run --silent test:browser -- --engine "$engine" > "build/test-browser-$engine.log" 2>&1 &
   pids+=($!)
 done
+npm run --silent test:browser || status=1
 for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 cat build/test-browser-firefox.log build/test-browser-webkit.log
 section ""
