@@ -1,4 +1,6 @@
 add_library(accel_core
+  src/beyond_box.cpp
+  src/beyond_box_parameters.cpp
   src/bounds.cpp
   src/certified.cpp
   src/decimal.cpp

@@ -31,8 +31,11 @@ constexpr char kMarkEnd = '\x02';
 
 // The one table of the two notations: a marked symbol not in it reads the
 // same in both (J_min, a_des, D, v).
-constexpr std::array<std::pair<std::string_view, std::string_view>, 10> kLessonSymbols{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 13> kLessonSymbols{{
     {"Jhat", "Ĵ"},
+    {"Fhat", "F̂"},
+    {"pctJ", "p_J"},
+    {"pctB", "p_B"},
     {"Bhat", "B̂"},
     {"rJ", "r_J"},
     {"rB", "r_B"},
@@ -95,20 +98,14 @@ std::string with_value(const Quantity& q) {
 }
 
 std::string symbol_of(std::string_view key, bool ranges) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 13> kSymbols{{
-      {"jHat", "Jhat"},
-      {"bHat", "Bhat"},
-      {"rJ", "rJ"},
-      {"rB", "rB"},
-      {"dMax", "D"},
-      {"jMin", "J_min"},
-      {"jMax", "J_max"},
-      {"bMin", "B_min"},
-      {"bMax", "B_max"},
-      {"dMin", "d_min"},
-      {"v", "v"},
-      {"aDes", "a_des"},
-      {"torque", "tau"},
+  // Beyond the box (beyond_box.hpp): F_min, F_max, Fhat (F̂), E, v_m and the
+  // percentages pctJ, pctB (p_J, p_B in the lesson's notation).
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 20> kSymbols{{
+      {"jHat", "Jhat"},   {"bHat", "Bhat"},  {"rJ", "rJ"},      {"rB", "rB"},
+      {"dMax", "D"},      {"jMin", "J_min"}, {"jMax", "J_max"}, {"bMin", "B_min"},
+      {"bMax", "B_max"},  {"dMin", "d_min"}, {"v", "v"},        {"aDes", "a_des"},
+      {"torque", "tau"},  {"pctJ", "pctJ"},  {"pctB", "pctB"},  {"fcMin", "F_min"},
+      {"fcMax", "F_max"}, {"fcHat", "Fhat"}, {"vErr", "E"},     {"vMeasured", "v_m"},
   }};
   if (key == "dMax" && ranges) return "d_max";
   for (const auto& [k, symbol] : kSymbols) {
