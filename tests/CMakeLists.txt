@@ -39,3 +39,6 @@ accel_test(velocity_sweep_test cpp/velocity_sweep_test.cpp)
 target_link_libraries(velocity_sweep_test PRIVATE gmpxx gmp)
 accel_test(cli_sweep_test cpp/cli_sweep_test.cpp)
 add_dependencies(cli_sweep_test accel-bounds)
+# Beyond the box against its exact rational reference (GMP).
+accel_test(beyond_box_test cpp/beyond_box_test.cpp cpp/fixtures.cpp)
+target_link_libraries(beyond_box_test PRIVATE gmpxx gmp)
