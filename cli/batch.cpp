@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "accel/beyond_box.hpp"
 #include "accel/certified.hpp"
 #include "accel/parameters.hpp"
 #include "json_line.hpp"
@@ -36,17 +37,25 @@ InputError must_be(const JsonField& field, std::string_view what) {
   return InputError{message, {field.key}};
 }
 
-// The line's fields by parameter, in the order of parameter_names(), each
+// The line's fields by parameter, in the order of beyond_box_names(), each
 // given once. Unknown and repeated keys are refused first, in the order of
 // the line, as the JS API refuses unknown keys before it reads a value.
 struct LineFields {
-  std::array<const JsonField*, 13> parameters{};
+  std::array<const JsonField*, kBeyondBoxNames> parameters{};
   const JsonField* certified = nullptr;
+  // Whether a key beyond today's box is given: then the line is answered by
+  // the beyond-box bound, else exactly as before.
+  [[nodiscard]] bool beyond_box() const {
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+      if (parameters[i] && beyond_box_names()[i].beyond_box) return true;
+    }
+    return false;
+  }
 };
 
 Result<LineFields> fields_by_key(const std::vector<JsonField>& fields) {
   LineFields by_key;
-  const auto& names = parameter_names();
+  const auto& names = beyond_box_names();
   for (const JsonField& field : fields) {
     if (field.key == kCertified) {
       if (by_key.certified) return InputError{"duplicate key certified", {field.key}};
@@ -85,15 +94,15 @@ std::optional<InputError> read_parameters(const LineFields& fields, Store store)
   return std::nullopt;
 }
 
-Result<ParameterSet> parameters_of(const LineFields& fields) {
-  ParameterSet parameters;
+Result<BeyondBoxParameters> parameters_of(const LineFields& fields) {
+  BeyondBoxParameters parameters;
   const auto error = read_parameters(
       fields, [&](const JsonField& field, std::size_t i) -> std::optional<InputError> {
         const JsonNumber* number = std::get_if<JsonNumber>(&field.value);
         if (!number) return must_be(field, "a number");
         const auto value = number_of(field, *number);
         if (!value.ok()) return value.input_error();
-        parameters.*parameter_names()[i].field = value.value();
+        parameters.*beyond_box_names()[i].field = value.value();
         return std::nullopt;
       });
   if (error) return *error;
@@ -101,8 +110,9 @@ Result<ParameterSet> parameters_of(const LineFields& fields) {
 }
 
 // A number is that double exactly, a string the exact decimal it spells.
-Result<IntervalParameterSet> interval_parameters_of(const LineFields& fields) {
-  IntervalParameterSet parameters;
+template <class Intervals>
+Result<Intervals> interval_parameters_of(const LineFields& fields) {
+  Intervals parameters;
   const auto error = read_parameters(
       fields, [&](const JsonField& field, std::size_t) -> std::optional<InputError> {
         if (const JsonNumber* number = std::get_if<JsonNumber>(&field.value)) {
@@ -121,7 +131,14 @@ Result<IntervalParameterSet> interval_parameters_of(const LineFields& fields) {
 }
 
 std::string certified_answer(const LineFields& fields) {
-  const auto parameters = interval_parameters_of(fields);
+  if (fields.beyond_box()) {
+    const auto parameters = interval_parameters_of<IntervalBeyondBoxParameters>(fields);
+    if (!parameters.ok()) return error_line(parameters.input_error());
+    const auto bounds = certified_beyond_box_bounds(parameters.value());
+    if (!bounds.ok()) return error_line(bounds.input_error());
+    return json_line(bounds.value());
+  }
+  const auto parameters = interval_parameters_of<IntervalParameterSet>(fields);
   if (!parameters.ok()) return error_line(parameters.input_error());
   const auto bounds = certified_bounds(parameters.value());
   if (!bounds.ok()) return error_line(bounds.input_error());
@@ -152,6 +169,11 @@ std::string batch_answer(std::string_view line, bool certified) {
   if (certified_line.value()) return certified_answer(by_key.value());
   const auto parameters = parameters_of(by_key.value());
   if (!parameters.ok()) return error_line(parameters.input_error());
+  if (by_key.value().beyond_box()) {
+    const auto bounds = beyond_box_bounds(parameters.value());
+    if (!bounds.ok()) return error_line(bounds.input_error());
+    return json_line(bounds.value());
+  }
   const auto c = resolve_case(parameters.value());
   if (!c.ok()) return error_line(c.input_error());
   const auto bounds = acceleration_bounds(c.value().family, c.value().command);

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "accel/beyond_box.hpp"
 #include "accel/certified.hpp"
 #include "accel/parameters.hpp"
 #include "batch.hpp"
@@ -44,6 +45,15 @@ State (defaults: v 1, a_des 1):
   --v X                      joint velocity (rad/s)
   --a-des X                  requested acceleration (rad/s²): tau = Jhat a_des + Bhat v
   --torque X                 or the applied torque tau (N·m) directly
+Beyond the box (docs/beyond-box.md; any of these switches to that bound):
+  --fc-min X --fc-max X      the Coulomb friction level F in [F_min, F_max] (default 0, 0)
+  --fc-hat X                 the level the command compensates, Fhat sgn(v_c) (default 0)
+  --v-err X                  the measurement error E >= 0 of the speed (default 0)
+  --v-measured X             the measured speed v_m instead of --v: the true speed is in
+                             [v_m - E, v_m + E] (with --v the controller reads v +- E)
+  --pct-j X --pct-b X        J or B as a percentage of the nominal, Jhat (1 +- pctJ/100);
+                             each parameter takes one form of its own (rJ, pctJ or jMin with
+                             jMax), and with --d-min, --d-max is the upper end d_max
 Selected actual model:
   --actual-j X --actual-b X --actual-d X   a model (J, B, d), inside the box or not
   --s-j X --s-b X --s-d X                  a relative position in the box, each in [-1, 1]
@@ -142,11 +152,29 @@ int print(const std::string& text) {
   return written(std::fwrite(text.data(), 1, text.size(), stdout) == text.size());
 }
 
+bool beyond_box_given(const ParameterTexts& given) {
+  for (const auto& name : beyond_box_names()) {
+    if (name.beyond_box && given.count(name.key)) return true;
+  }
+  return false;
+}
+
 // The lesson's default case, as text so that both modes read the defaults as
 // they read a flag; a flag of the other box form or --torque replaces the
 // defaults it conflicts with.
 ParameterTexts with_defaults(ParameterTexts given) {
   const auto has = [&](std::string_view key) { return given.count(key) > 0; };
+  if (beyond_box_given(given)) {
+    // Each parameter takes its own form there: a default only where none is given.
+    given.try_emplace("jHat", "1");
+    given.try_emplace("bHat", "0.2");
+    if (!has("rJ") && !has("pctJ") && !has("jMin") && !has("jMax")) given.emplace("rJ", "0.2");
+    if (!has("rB") && !has("pctB") && !has("bMin") && !has("bMax")) given.emplace("rB", "0.1");
+    if (!has("dMin")) given.try_emplace("dMax", "0.2");
+    if (!has("vMeasured")) given.try_emplace("v", "1");
+    if (!has("torque")) given.try_emplace("aDes", "1");
+    return given;
+  }
   const bool ranges = has("jMin") || has("jMax") || has("bMin") || has("bMax") || has("dMin");
   given.try_emplace("jHat", "1");
   given.try_emplace("bHat", "0.2");
@@ -213,6 +241,51 @@ Result<std::optional<JointModel>> selected_model(const Options& options,
     return std::optional<JointModel>{model.value()};
   }
   return InputError{"give all of --actual-j, --actual-b, --actual-d or all of --s-j, --s-b, --s-d"};
+}
+
+// Beyond the box: the parameters as the plain or the certified bound reads them.
+template <class Parameters, class Read>
+Result<Parameters> beyond_box_parameters(const ParameterTexts& texts, Read read) {
+  Parameters parameters;
+  for (const auto& name : beyond_box_names()) {
+    const auto text = texts.find(name.key);
+    if (text == texts.end()) continue;
+    if (auto error = read(parameters, name, text->second)) return *error;
+  }
+  return parameters;
+}
+
+int run_beyond_box(const Options& options) {
+  if (!options.selection.empty()) {
+    return usage_error(
+        "a selected model (--actual-*, --s-*) is not part of the beyond-box bound; give it "
+        "without the beyond-box options");
+  }
+  const ParameterTexts texts = with_defaults(options.parameters);
+  if (options.certified) {
+    const auto parameters = beyond_box_parameters<IntervalBeyondBoxParameters>(
+        texts, [](IntervalBeyondBoxParameters& p, const BeyondBoxName& name,
+                  const std::string& text) { return p.set_decimal(name.key, text); });
+    if (!parameters.ok()) return usage_error(parameters.input_error());
+    const auto bounds = certified_beyond_box_bounds(parameters.value());
+    if (!bounds.ok()) return usage_error(bounds.input_error());
+    return print(options.json ? cli::json_line(bounds.value()) + "\n"
+                              : cli::human_report(bounds.value()));
+  }
+  const auto parameters = beyond_box_parameters<BeyondBoxParameters>(
+      texts,
+      [](BeyondBoxParameters& p, const BeyondBoxName& name,
+         const std::string& text) -> std::optional<InputError> {
+        const auto value = flag_number(flag_for(name.key), text, {std::string(name.key)});
+        if (!value.ok()) return value.input_error();
+        p.*name.field = value.value();
+        return std::nullopt;
+      });
+  if (!parameters.ok()) return usage_error(parameters.input_error());
+  const auto bounds = beyond_box_bounds(parameters.value());
+  if (!bounds.ok()) return usage_error(bounds.input_error());
+  return print(options.json ? cli::json_line(bounds.value()) + "\n"
+                            : cli::human_report(bounds.value()));
 }
 
 int run_single(const Options& options) {
@@ -351,7 +424,7 @@ int main(int argc, char** argv) {
       continue;
     }
     std::optional<std::string_view> key;
-    for (const auto& name : parameter_names()) {
+    for (const auto& name : beyond_box_names()) {
       if (flag_for(name.key) == arg) key = name.key;
     }
     const bool selection = arg.rfind("--actual-", 0) == 0 || arg.rfind("--s-", 0) == 0;
@@ -403,9 +476,15 @@ int main(int argc, char** argv) {
     if (batch) return written(cli::run_batch(stdin, stdout, options.certified));
     return print(cli::seed_example_output());
   }
+  if ((options.trajectory || options.sweep) && beyond_box_given(options.parameters)) {
+    return usage_error(
+        "--trajectory and --sweep take today's box; the beyond-box options (--fc-min, --fc-max, "
+        "--fc-hat, --v-err, --v-measured, --pct-j, --pct-b) go with a single case or --batch");
+  }
   if (options.trajectory) return run_trajectory(options);
   if (options.sweep) return run_sweep(options);
   // The case's own errors, not the options', are the --json output then.
   json_errors = options.json;
+  if (beyond_box_given(options.parameters)) return run_beyond_box(options);
   return options.certified ? run_certified(options) : run_single(options);
 }

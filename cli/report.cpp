@@ -1,6 +1,7 @@
 #include "report.hpp"
 
 #include <cstdio>
+#include <type_traits>
 
 #include "accel/decimal_text.hpp"
 #include "json_writer.hpp"
@@ -257,6 +258,82 @@ std::string json_report(const CertifiedBounds& bounds) {
 }
 
 std::string batch_line(const CertifiedBounds& bounds) { return summary_line(bounds); }
+
+namespace {
+
+template <class Bounds>
+std::string beyond_box_json(const Bounds& bounds) {
+  JsonWriter json;
+  json.begin_object();
+  write_value(json.key("torque"), bounds.torque);
+  if (bounds.torque_range) json.key("torqueRange").interval(*bounds.torque_range);
+  json.key("acceleration").interval(bounds.acceleration);
+  if (bounds.worst_error) json.key("worstError").number(*bounds.worst_error);
+  json.key("pieces").begin_array();
+  for (const Interval& piece : bounds.pieces) json.interval(piece);
+  json.end_array();
+  if constexpr (std::is_same_v<Bounds, CertifiedBeyondBoxBounds>) {
+    json.key("tightest").boolean(bounds.tightest);
+  }
+  json.end_object();
+  return json.str();
+}
+
+// The lines both modes share, with each interval as text.
+template <class Bounds, class Text>
+std::string beyond_box_lines(const Bounds& bounds, Text text) {
+  std::string out = "Acceleration range (hull): a in ";
+  out.append(text(bounds.acceleration)).append(" rad/s²\n");
+  out += "Pieces:";
+  for (std::size_t i = 0; i < bounds.pieces.size(); ++i) {
+    out.append(i == 0 ? " " : " ∪ ").append(text(bounds.pieces[i]));
+  }
+  out += " rad/s²\n";
+  if (bounds.pieces.size() > 1) {
+    out +=
+        "The set is disconnected: the hull claims accelerations between the pieces that no model "
+        "in the box gives\n";
+  }
+  if (bounds.torque_range) {
+    out.append("Command over the measurement error: tau in ")
+        .append(text(*bounds.torque_range))
+        .append(" N·m\n");
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string human_report(const BeyondBoxBounds& bounds) {
+  std::string out = "Beyond the box: measurement error, Coulomb friction and sticking\n";
+  out.append("Command at the nominal speed: tau = ").append(six(bounds.torque)).append(" N·m\n");
+  out += beyond_box_lines(bounds, range);
+  if (bounds.worst_error) {
+    out.append("Worst absolute error: ").append(six(*bounds.worst_error)).append(" rad/s²\n");
+  }
+  return out;
+}
+
+std::string json_line(const BeyondBoxBounds& bounds) { return beyond_box_json(bounds); }
+
+std::string human_report(const CertifiedBeyondBoxBounds& bounds) {
+  std::string out =
+      "Certified beyond-box bounds: each interval contains the exact value for the inputs, "
+      "rounded outward to 6 decimals\n";
+  out.append("Command at the nominal speed: tau in ").append(outward(bounds.torque));
+  out += " N·m\n";
+  out += beyond_box_lines(bounds, outward);
+  if (bounds.worst_error) {
+    out += "Worst absolute error: at most ";
+    out +=
+        format_up(*bounds.worst_error, 6, notation_for({*bounds.worst_error, *bounds.worst_error}));
+    out += " rad/s²\n";
+  }
+  out += bounds.tightest ? "Tightest doubles: yes\n" : "Tightest doubles: no\n";
+  return out;
+}
+
+std::string json_line(const CertifiedBeyondBoxBounds& bounds) { return beyond_box_json(bounds); }
 
 std::string error_line(const InputError& error) {
   JsonWriter json;

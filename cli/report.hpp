@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "accel/beyond_box.hpp"
 #include "accel/bounds.hpp"
 #include "accel/certified.hpp"
 #include "accel/parameters.hpp"
@@ -28,6 +29,14 @@ std::string batch_line(const AccelerationBounds& bounds);
 std::string human_report(const IntervalParameterSet& inputs, const CertifiedBounds& bounds);
 std::string json_report(const CertifiedBounds& bounds);
 std::string batch_line(const CertifiedBounds& bounds);
+// Beyond the box (beyond_box.hpp): the report, and one JSON object that is
+// both the --json output and the --batch line: torque, torqueRange (when the
+// command depends on the measurement error), acceleration (the hull),
+// worstError, pieces ([[lo, hi], ...]); certified adds tightest.
+std::string human_report(const BeyondBoxBounds& bounds);
+std::string json_line(const BeyondBoxBounds& bounds);
+std::string human_report(const CertifiedBeyondBoxBounds& bounds);
+std::string json_line(const CertifiedBeyondBoxBounds& bounds);
 // {"error": message, "keys": [...]}, the keys of the parameters it concerns.
 std::string error_line(const InputError& error);
 

@@ -42,3 +42,5 @@ add_dependencies(cli_sweep_test accel-bounds)
 # Beyond the box against its exact rational reference (GMP).
 accel_test(beyond_box_test cpp/beyond_box_test.cpp cpp/fixtures.cpp)
 target_link_libraries(beyond_box_test PRIVATE gmpxx gmp)
+accel_test(cli_beyond_box_test cpp/cli_beyond_box_test.cpp cpp/fixtures.cpp)
+add_dependencies(cli_beyond_box_test accel-bounds)
