@@ -4,6 +4,7 @@
 // plain values first, and this file turns the binding's failures into
 // AccelInputError.
 import createAccelCore from '../../build/wasm/accel_core.mjs';
+import { createBeyondBox } from './beyond-box.mjs';
 import { AccelInputError } from './input-error.mjs';
 import { LIMITS, createReader } from './read-arguments.mjs';
 
@@ -51,15 +52,18 @@ export async function loadCore(options = {}) {
   });
   const read = createReader(module.parameterKeys());
   const withCertified = { withCertified: true };
+  const beyondBox = createBeyondBox(module, unwrap);
   // Each call reads its arguments in order, so that a broken first argument is the one named.
   return Object.freeze({
     bounds(params) {
+      if (beyondBox.applies(params)) return beyondBox.bounds(params);
       const { numbers, given, texts, certified } = read.parameters(params, withCertified);
       return unwrap(module.bounds(numbers, given, texts, certified));
     },
     // The band over a_des at the parameters' v, or with range.over = 'v' over
     // v at their aDes (then { v, lo, hi, nominal, selected }).
     sweep(params, range) {
+      if (beyondBox.applies(params)) return beyondBox.sweep(params, range);
       const { numbers, given, texts, certified } = read.parameters(params, withCertified);
       const sweep = read.sweep(range);
       const swept = sweep.over === 'v' ? module.velocitySweep : module.sweep;
