@@ -11,7 +11,9 @@
 #include <string>
 #include <string_view>
 
+#include "../cpp/beyond_box_reference.hpp"
 #include "../cpp/exact_reference.hpp"
+#include "accel/beyond_box.hpp"
 #include "accel/certified.hpp"
 #include "accel/decimal_text.hpp"
 
@@ -117,10 +119,52 @@ void check_decimal(std::string_view text) {
 
 }  // namespace
 
+// Beyond the box (mode byte 16): every key from the bytes, the forms and the
+// framing chosen by the next byte; accepted inputs must give the exact pieces,
+// each end the tightest double.
+void check_beyond_box(std::uint8_t forms, Bytes bytes) {
+  accel::BeyondBoxParameters p;
+  const auto positive = [&] { return std::fabs(bytes.next()); };
+  p.j_hat = positive();
+  p.b_hat = positive();
+  if (forms & 1) {
+    p.pct_j = positive();
+  } else {
+    p.r_j = positive();
+  }
+  if (forms & 2) {
+    p.b_min = positive();
+    p.b_max = *p.b_min + positive();
+  } else {
+    p.pct_b = positive();
+  }
+  p.d_max = positive();
+  if (forms & 4) p.d_min = -positive();
+  p.fc_min = positive();
+  p.fc_max = *p.fc_min + positive();
+  p.fc_hat = positive();
+  p.v_err = positive();
+  (forms & 8 ? p.v_measured : p.velocity) = bytes.next();
+  (forms & 16 ? p.torque : p.a_des) = bytes.next();
+  const auto b = accel::certified_beyond_box_bounds(accel::IntervalBeyondBoxParameters::points(p));
+  if (!b.ok()) return;
+  const ref::ExactBeyondBox e = ref::exact_beyond_box(p);
+  if (b.value().pieces.size() != e.pieces.size()) fail("beyond the box: the number of pieces");
+  for (std::size_t i = 0; i < e.pieces.size(); ++i) {
+    if (!ref::is_floor(b.value().pieces[i].lo, e.pieces[i].lo) ||
+        !ref::is_ceil(b.value().pieces[i].hi, e.pieces[i].hi)) {
+      fail("beyond the box: piece " + std::to_string(i) + " is not the tightest enclosure");
+    }
+  }
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::uint8_t mode = data[0];
-  if (mode & 4) {
+  if (mode & 16) {
+    if (size < 2) return 0;
+    check_beyond_box(data[1], Bytes(data + 2, size - 2));
+  } else if (mode & 4) {
     check_decimal({reinterpret_cast<const char*>(data + 1), size - 1});
   } else if (mode & 8) {
     check_band(mode & 1, Bytes(data + 1, size - 1));
