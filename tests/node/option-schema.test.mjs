@@ -66,7 +66,9 @@ test('the default lab writes an empty link, and every option read from a link re
   const query = '?preset=negative-acceleration&jHat=1.5&rJ=0.3&bHat=0.4&rB=0.05&dMax=0.1&v=-2&aDes=0.5&sJ=-1&sB=0.25'
     + '&sD=1&aFrom=-3&aTo=4&actualJ=0.1&actualB=0.2&actualD=0&certified=1&hide=selected,band&embed=1'
     + '&controls=aDes,rJ,certified,reset&presets=zero-acceleration-command&lock=rJ,certified&lang=de&theme=dark&events=1'
-    + '&vFrom=-1&vTo=3&samples=500&sampleSeed=9&sampleDist=corners&sweep=v&pin=negative-acceleration~rJ_0.4,default-example&yLock=0';
+    + '&vFrom=-1&vTo=3&samples=500&sampleSeed=9&sampleDist=corners&sweep=v&pin=negative-acceleration~rJ_0.4,default-example&yLock=0'
+    + '&fcMin=0.1&fcMax=0.2&fcHat=0.1&vErr=0.05&pctJ=10&jMin=0.9&jMax=1.4&pctB=30&bMin=0.2&bMax=0.5&dMin=-0.1'
+    + '&jForm=range&bForm=pct&dForm=range&vFrame=measured';
   const read = fromLink(query);
   assert.deepEqual(readQuery(query).notes, []);
   const again = fromLink(queryFor(read.state, read.view));

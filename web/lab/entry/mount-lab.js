@@ -7,6 +7,8 @@
 import { releasingExplicit } from '../state/actual-model.js';
 import { createActions } from '../exports/actions.js';
 import { createAnnouncer } from '../views/announcer.js';
+import { withRangeForms } from '../state/beyond-box.js';
+import { createBeyondView } from '../views/beyond-box-view.js';
 import { createChart } from '../views/chart.js';
 import { createChoices } from '../views/choices.js';
 import { createControls } from '../views/controls.js';
@@ -45,6 +47,12 @@ const CONTROL_GROUPS = {
   'position-controls': ['sJ', 'sB', 'sD'],
   'actual-controls': ACTUAL_KEYS,
   'sample-controls': SAMPLE_KEYS,
+  // Beyond the box (beyond-box.js).
+  'friction-controls': ['fcMin', 'fcMax', 'fcHat'],
+  'error-controls': ['vErr'],
+  'j-form-controls': ['pctJ', 'jMin', 'jMax'],
+  'b-form-controls': ['pctB', 'bMin', 'bMax'],
+  'd-form-controls': ['dMin'],
 };
 
 const mountedIds = new Set();
@@ -131,7 +139,8 @@ export async function mountLab(element, options = {}) {
     if (slug) events.applyingPreset(slug, 'button', () => {});
   });
   const switches = createSwitches(part, studentState);
-  const menus = createMenus(part, studentState);
+  // A range's form switched keeps its range (beyond-box.js).
+  const menus = createMenus(part, { ...studentState, set: (patch) => studentState.set(withRangeForms(state.get(), patch)) });
   const moreSamples = createMoreSamples(part('more-samples'), studentState);
   let latest = null;
   const pinControls = createPinControls({ pin: part('pin'), clear: part('clear-pins') }, studentState, () => Boolean(latest?.result.sweep));
@@ -153,6 +162,7 @@ export async function mountLab(element, options = {}) {
     part('plot-caption').focus();
   });
   const readouts = createReadouts(part('readouts'));
+  const beyondView = createBeyondView(root);
   const pinReadouts = createPinReadouts({ group: part('pin-readouts'), list: part('pin-list') });
   const sampleReadouts = createSampleReadouts({
     group: part('sample-readouts'), title: part('sample-title'), sentence: part('sample-note'), legend: part('sample-legend'),
@@ -220,6 +230,7 @@ export async function mountLab(element, options = {}) {
     waiting.render(current.hide, current.lang);
     showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
     readouts.render(result);
+    beyondView.render(current, result);
     sampleReadouts.render(result);
     pinReadouts.render(result);
     part('pin-legend').hidden = !result.pins?.length;

@@ -7,6 +7,7 @@ import { translator } from './i18n.js';
 import { AccelInputError } from '../../api/index.mjs';
 import { NEAREST, outward } from '../views/format.js';
 import { modelOf } from './actual-model.js';
+import { BEYOND_KEY_NAMES, beyondActive, beyondParameters } from './beyond-box.js';
 import { shownParts } from './hidden-parts.js';
 import { ACTUAL_KEYS, NUMBER_KEYS, PARAMETER_KEYS, POSITION_KEYS, SWEEP_POINTS, pick } from './quantities.js';
 import { pinnedBands } from './pins.js';
@@ -80,6 +81,7 @@ export function evaluate(core, state) {
   errors.push(...roundedToZero(state, t));
   if (errors.length > 0) return { ...mode, errors };
 
+  if (beyondActive(state)) return evaluateBeyond(core, state, mode, t);
   const params = pick(state, PARAMETER_KEYS);
   const asked = certified ? certifiedParameters(params, state.typed) : params;
   const bounds = attempt(errors, () => core.bounds(asked));
@@ -98,4 +100,50 @@ export function evaluate(core, state) {
   const asTyped = certified ? PARAMETER_KEYS.filter((key) => state.typed[key] !== undefined)
     .map((key) => ({ key, text: state.typed[key], value: state[key] })) : [];
   return { ...mode, bounds, model, actual, sweep, samples, pins, errors, asTyped };
+}
+
+// Beyond the box (beyond-box.js): the core's beyond-box bound and its sweep
+// over a_des, each point's pieces with it. The selected, sampled and pinned
+// models are of the seed's box, so they are not drawn here.
+function evaluateBeyond(core, state, mode, t) {
+  const errors = [];
+  const params = beyondParameters(state);
+  const typed = mode.certified ? pick(state.typed, Object.keys(params).filter((key) => state.typed[key] !== undefined)) : {};
+  if (state.vFrame === 'measured' && typed.v !== undefined) typed.vMeasured = typed.v;
+  const asked = mode.certified ? certifiedParameters(params, typed) : params;
+  const shown = { ...mode.shown, candidates: false, selected: false };
+  const beyond = { ...mode, shown, beyond: true, errors, pins: [], asTyped: [] };
+  const answer = attempt(errors, () => core.bounds(asked), BEYOND_KEY_NAMES);
+  if (!answer) return beyond;
+  const bounds = mode.certified ? { ...answer, ends: certifiedEnds(answer) } : answer;
+  if (state.sweep !== 'aDes') {
+    errors.push({ message: t('beyond.sweepOverV'), keys: ['sweep'] });
+    return { ...beyond, bounds };
+  }
+  const { range, keys } = sweepRange(state, SWEEP_POINTS);
+  const box = { ...asked };
+  delete box.aDes;
+  const swept = attempt(errors, () => core.sweep(box, range), { ...BEYOND_KEY_NAMES, ...keys });
+  const sweep = withAxis(swept && { ...swept, nominal: swept.aDes }, state);
+  return { ...beyond, bounds, sweep };
+}
+
+// The enclosure of each certified end, as the readouts show it: a tightest
+// lower end is the largest double below the exact value, so the exact value
+// lies between it and the next double up (likewise the upper end and the
+// worst error); otherwise only the hull is known.
+const steps = new Float64Array(1);
+const bits = new BigInt64Array(steps.buffer);
+function nextToward(x, up) {
+  if (!Number.isFinite(x)) return x;
+  if (x === 0) return up ? Number.MIN_VALUE : -Number.MIN_VALUE;
+  steps[0] = x;
+  bits[0] += (x > 0) === up ? 1n : -1n;
+  return steps[0];
+}
+function certifiedEnds({ acceleration: [lo, hi], worstError, tightest }) {
+  const ends = tightest ? { acceleration: [[lo, nextToward(lo, true)], [nextToward(hi, false), hi]] }
+    : { acceleration: [[lo, hi], [lo, hi]] };
+  if (worstError !== undefined) ends.worstError = [tightest ? Math.max(0, nextToward(worstError, false)) : 0, worstError];
+  return ends;
 }

@@ -3,10 +3,12 @@
 // Only the host unlocks them, through the mount API (unlock, setState with
 // lock); a handle's setState that would change a locked value is refused
 // with a TypeError naming it, so a host's bug is not silently ignored.
+import { BEYOND_CHOICES } from './beyond-box.js';
 import { ACTUAL_KEYS, NUMBER_KEYS, SWITCH_KEYS } from './quantities.js';
 
-// The numbers, the switches, the two menus and the pins (Pin this band, Clear pins).
-export const LOCKABLE = Object.freeze([...NUMBER_KEYS, ...ACTUAL_KEYS, ...SWITCH_KEYS, 'sampleDist', 'sweep', 'pin']);
+// The numbers, the switches, the menus and the pins (Pin this band, Clear pins).
+export const LOCKABLE = Object.freeze([...NUMBER_KEYS, ...ACTUAL_KEYS, ...SWITCH_KEYS, 'sampleDist', 'sweep',
+  ...Object.keys(BEYOND_CHOICES), 'pin']);
 
 // What the student's own inputs may not change besides the locked values:
 // the language and the locks themselves (a reset keeps both).

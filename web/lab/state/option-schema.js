@@ -6,6 +6,7 @@
 // options.js checks mount options by it, and a test holds the docs' table of
 // link parameters to it. A part (the named positions, the reset, ...) is no
 // option but a name controls= takes.
+import { BEYOND_CHOICES } from './beyond-box.js';
 import { HIDEABLE_PARTS } from './hidden-parts.js';
 import { SWEEP_AXES } from './sweep-axis.js';
 import { LANGUAGE_CODES } from './i18n.js';
@@ -26,6 +27,8 @@ const CONTROLLED = [
   ...SWITCH_KEYS.map((name) => stateOption(name, 'boolean')),
   { ...stateOption('sampleDist', 'choice'), values: SAMPLE_DISTRIBUTIONS },
   { ...stateOption('sweep', 'choice'), values: SWEEP_AXES },
+  // Beyond the box: each range's form and what v is (beyond-box.js).
+  ...Object.entries(BEYOND_CHOICES).map(([name, values]) => ({ ...stateOption(name, 'choice'), values })),
   // The named positions of the selected model, the reset button, the actions
   // (copy link, downloads), the Reveal button, shown while a part is hidden,
   // "Add 100 more" sampled models, and Pin this band with Clear pins.

@@ -13,7 +13,10 @@ export const SWEEP_KEYS = ['aFrom', 'aTo', 'vFrom', 'vTo'];
 // The sampled models drawn under the band (sampled-models.js): how many, and
 // the seed of the core's generator.
 export const SAMPLE_KEYS = ['samples', 'sampleSeed'];
-export const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS, ...SAMPLE_KEYS];
+// Beyond the box (beyond-box.js, docs/beyond-box.md): friction, its
+// compensation, the measurement error, and each range's other forms.
+export const BEYOND_KEYS = ['fcMin', 'fcMax', 'fcHat', 'vErr', 'pctJ', 'jMin', 'jMax', 'pctB', 'bMin', 'bMax', 'dMin'];
+export const NUMBER_KEYS = [...PARAMETER_KEYS, ...POSITION_KEYS, ...SWEEP_KEYS, ...SAMPLE_KEYS, ...BEYOND_KEYS];
 // The selected model's J, B and d given explicitly, anywhere (even outside
 // the box), each in place of what its position gives; null when it follows
 // the position (actual-model.js).
@@ -40,6 +43,7 @@ const UNITS = {
   torque: { text: 'N·m', spoken: 'newton metres', ascii: 'N*m' },
   velocity: { text: 'rad/s', spoken: 'radians per second', ascii: 'rad/s' },
   acceleration: { text: 'rad/s²', spoken: 'radians per second squared', ascii: 'rad/s^2' },
+  percent: { text: '%', spoken: 'percent', ascii: '%' },
   none: { text: '', spoken: '', ascii: '' },
 };
 
@@ -66,6 +70,17 @@ export const QUANTITIES = {
   vTo: { symbol: null, name: 'v to', unit: UNITS.velocity, step: 0.5, initial: 2, slider: false },
   samples: { symbol: ['N', ''], name: 'sampled models', unit: UNITS.none, min: 0, max: 10_000, step: 100, initial: 0 },
   sampleSeed: { symbol: null, name: 'seed', unit: UNITS.none, step: 1, initial: 1, slider: false },
+  fcMin: { symbol: ['F', 'min'], name: 'least friction level', unit: UNITS.torque, min: 0, max: 1, step: 0.01, initial: 0 },
+  fcMax: { symbol: ['F', 'max'], name: 'greatest friction level', unit: UNITS.torque, min: 0, max: 1, step: 0.01, initial: 0 },
+  fcHat: { symbol: ['F̂', ''], name: 'compensated friction', unit: UNITS.torque, min: 0, max: 1, step: 0.01, initial: 0 },
+  vErr: { symbol: ['E', ''], name: 'speed measurement error', unit: UNITS.velocity, min: 0, max: 1, step: 0.01, initial: 0 },
+  pctJ: { symbol: ['p', 'J'], name: 'inertia percentage', unit: UNITS.percent, min: 0, max: 90, step: 1, initial: 20 },
+  jMin: { symbol: ['J', 'min'], name: 'least inertia', unit: UNITS.inertia, min: 0.1, max: 3, step: 0.01, initial: 0.8 },
+  jMax: { symbol: ['J', 'max'], name: 'greatest inertia', unit: UNITS.inertia, min: 0.1, max: 4.5, step: 0.01, initial: 1.2 },
+  pctB: { symbol: ['p', 'B'], name: 'damping percentage', unit: UNITS.percent, min: 0, max: 100, step: 1, initial: 50 },
+  bMin: { symbol: ['B', 'min'], name: 'least damping', unit: UNITS.damping, min: 0, max: 1, step: 0.01, initial: 0.1 },
+  bMax: { symbol: ['B', 'max'], name: 'greatest damping', unit: UNITS.damping, min: 0, max: 1.5, step: 0.01, initial: 0.3 },
+  dMin: { symbol: ['d', 'min'], name: 'least disturbance', unit: UNITS.torque, min: -1, max: 1, step: 0.01, initial: -0.2 },
   actualJ: { symbol: ['J', ''], name: 'actual inertia', unit: UNITS.inertia, ...EXPLICIT },
   actualB: { symbol: ['B', ''], name: 'actual damping', unit: UNITS.damping, ...EXPLICIT },
   actualD: { symbol: ['d', ''], name: 'actual disturbance', unit: UNITS.torque, ...EXPLICIT },
@@ -82,6 +97,11 @@ export const INITIAL_STATE = Object.freeze({
   ...Object.fromEntries([...NUMBER_KEYS, ...ACTUAL_KEYS].map((key) => [key, QUANTITIES[key].initial])),
   certified: false,
   sampleDist: 'uniform',
+  // Beyond the box: how each range is entered, and what v is (beyond-box.js).
+  jForm: 'pm',
+  bForm: 'pm',
+  dForm: 'pm',
+  vFrame: 'v',
   sweep: 'aDes',
   pin: Object.freeze([]),
   yLock: true,

@@ -16,6 +16,7 @@ import { translator } from '../state/i18n.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { sampledModelsPlot, setSampledModels } from './sampled-models-plot.js';
 import { pinnedBandsPlot, setPinnedBands } from './pinned-bands-plot.js';
+import { bandPiecesPlot, setBandPieces } from './band-pieces-plot.js';
 import { samplesSentence } from './sample-readouts.js';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title);
@@ -159,6 +160,7 @@ function paint({ data, options }, c) {
   }
   options.plugins.requestLine.color = c.marker;
   options.plugins.sampledModels.color = c.sampled;
+  options.plugins.bandPieces.color = c.bandFill;
   Object.assign(options.plugins.pinnedBands, { color: c.pinned, font: c.font });
 }
 
@@ -185,6 +187,7 @@ function options({ plugins, ...extra }) {
       requestLine: { x: null },
       sampledModels: {},
       pinnedBands: {},
+      bandPieces: {},
       ...plugins,
     },
   };
@@ -250,7 +253,7 @@ export function shapeSentence({ certified, round, sweep, actual, shown, lang }) 
 // background).
 export function buildChart(canvas, palette, extra = {}, plugins = []) {
   Chart.defaults.font.family = palette.font;
-  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [sampledModelsPlot, requestLine, pinnedBandsPlot, ...plugins] };
+  const config = { type: 'line', data: { datasets: datasets() }, options: options(extra), plugins: [sampledModelsPlot, bandPiecesPlot, requestLine, pinnedBandsPlot, ...plugins] };
   paint(config, palette);
   return new Chart(canvas, config);
 }
@@ -270,6 +273,7 @@ export function plot(chart, result, state) {
   chart.options.plugins.requestLine.x = null;
   setSampledModels(chart, result.samples);
   setPinnedBands(chart, result.pins ?? []);
+  setBandPieces(chart, undefined);
   if (sweep) {
     const selected = sweep.selected && shown.selected;
     // yLock holds the y-axis to the pins (and the nominal line), so it stays
@@ -281,6 +285,11 @@ export function plot(chart, result, state) {
     // The current state on the swept axis: a_des, or v.
     const now = state[sweep.axis.key];
     sets[NOMINAL].data = toPoints(sweep.x, sweep.nominal);
+    // Beyond the box the band is its pieces, the hull only outlined (band-pieces-plot.js).
+    const pieces = shown.band && sweep.pieces;
+    setBandPieces(chart, pieces ? { x: sweep.x, ...sweep.pieces } : undefined);
+    sets[BAND_MAX].fill = pieces ? false : '+1';
+    for (const edge of [sets[BAND_MAX], sets[BAND_MIN]]) edge.borderDash = pieces ? [5, 4] : [];
     if (shown.band) {
       sets[BAND_MIN].data = toEdgePoints(sweep.x, sweep.lo, limits);
       sets[BAND_MAX].data = toEdgePoints(sweep.x, sweep.hi, limits);

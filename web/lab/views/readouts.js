@@ -37,6 +37,8 @@ const reachesInfinity = (sweep) => Boolean(sweep) && [sweep.lo, sweep.hi].some((
 // that could change the sixth decimal shown, the terms cancel and it says so.
 const SHOWN_DIGIT = 5e-7;
 function roundingNote({ errorBound }, t) {
+  // The beyond-box bound states no error bound (docs/beyond-box.md).
+  if (!errorBound) return '';
   const largest = Math.max(...errorBound.acceleration, errorBound.worstError ?? 0);
   if (!(largest >= SHOWN_DIGIT)) return '';
   return t('readouts.roundingNote', { largest: largest.toPrecision(2) });
@@ -128,7 +130,8 @@ export function createReadouts(root) {
   function renderBounds(bounds, { round }) {
     const { acceleration, torque } = UNIT_TEXT;
     put(elements.torque, valueText(bounds.torque, torque, round), bounds.torque);
-    put(elements.numerator, rangeText(bounds.numerator, bounds.ends?.numerator, torque, round), bounds.numerator);
+    // The beyond-box bound has pieces instead (beyond-box-view.js).
+    if (bounds.numerator) put(elements.numerator, rangeText(bounds.numerator, bounds.ends?.numerator, torque, round), bounds.numerator);
     put(elements.acceleration, rangeText(bounds.acceleration, bounds.ends?.acceleration, acceleration, round),
       bounds.acceleration);
     put(elements['worst-error'], worstErrorText(bounds, acceleration, round), bounds.worstError);

@@ -66,6 +66,42 @@ const LAB = `
         </div>
       </fieldset>
 
+      <details class="group beyond" data-group="beyond" data-part="beyond">
+        <summary class="group-title">Beyond the box</summary>
+        <p class="hint" data-part="beyond-hint">What the lesson’s box leaves out: Coulomb friction with sticking, an error in the measured speed, and ranges entered in any form.</p>
+        <div class="control-list" data-part="friction-controls"></div>
+        <label class="menu" data-part="vFrame"><span>v is</span>
+          <select id="vFrame-menu">
+            <option value="v">the true speed, read as v ± E</option>
+            <option value="measured">the measured speed; true in v ± E</option>
+          </select>
+        </label>
+        <div class="control-list" data-part="error-controls"></div>
+        <label class="menu" data-part="jForm"><span>J’s range as</span>
+          <select id="jForm-menu">
+            <option value="pm">± r_J</option>
+            <option value="range">[J_min, J_max]</option>
+            <option value="pct">± p_J % of the nominal</option>
+          </select>
+        </label>
+        <div class="control-list" data-part="j-form-controls"></div>
+        <label class="menu" data-part="bForm"><span>B’s range as</span>
+          <select id="bForm-menu">
+            <option value="pm">± r_B</option>
+            <option value="range">[B_min, B_max]</option>
+            <option value="pct">± p_B % of the nominal</option>
+          </select>
+        </label>
+        <div class="control-list" data-part="b-form-controls"></div>
+        <label class="menu" data-part="dForm"><span>d’s range as</span>
+          <select id="dForm-menu">
+            <option value="pm">± D</option>
+            <option value="range">[d_min, d_max]: D is then d_max</option>
+          </select>
+        </label>
+        <div class="control-list" data-part="d-form-controls"></div>
+      </details>
+
       <fieldset class="group" data-group="position">
         <legend class="group-title">Selected actual model</legend>
         <p class="hint">A fixed relative position in the box: −1 is the lower end of a range, +1 the upper end. Change a half-width and the selected joint moves with the box.</p>
@@ -106,6 +142,7 @@ const LAB = `
         <li><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-nominal" x1="0" y1="7" x2="28" y2="7"/></svg><span>nominal prediction a = a<sub>des</sub></span></li>
         <li data-shows="selected"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-selected" x1="0" y1="7" x2="28" y2="7"/><path class="swatch-selected-point" d="M14 2.5 L18.5 7 L14 11.5 L9.5 7 Z"/></svg><span>selected actual model</span></li>
         <li data-part="sample-legend" hidden><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-sampled" x1="0" y1="10" x2="28" y2="3"/><line class="swatch-sampled" x1="0" y1="5" x2="28" y2="11"/></svg><span>sampled models (not a bound)</span></li>
+        <li data-part="gap-legend" hidden><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><rect class="swatch-band" x="0.75" y="1" width="26.5" height="4"/><rect class="swatch-band" x="0.75" y="9" width="26.5" height="4"/><line class="swatch-hull" x1="0" y1="7" x2="28" y2="7"/></svg><span>a gap between pieces: no model in the box gives it; the dashed hull would claim it</span></li>
         <li data-part="pin-legend" hidden><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><line class="swatch-pinned" x1="0" y1="3" x2="28" y2="3"/><line class="swatch-pinned" x1="0" y1="11" x2="28" y2="11"/></svg><span>pinned band, numbered</span></li>
         <li data-shows="band"><svg class="swatch" viewBox="0 0 28 14" aria-hidden="true"><circle class="swatch-marker" cx="14" cy="7" r="4.5"/></svg><span>band ends at the current a<sub>des</sub></span></li>
       </ul>
@@ -147,7 +184,9 @@ const LAB = `
           <div class="readout"><dt>Numerator range [N<sub>min</sub>, N<sub>max</sub>]</dt><dd data-readout="numerator"></dd></div>
           <div class="readout is-key"><dt>Acceleration range [a<sub>min</sub>, a<sub>max</sub>]</dt><dd data-readout="acceleration"></dd></div>
           <div class="readout"><dt>Worst absolute error</dt><dd data-readout="worst-error"></dd></div>
+          <div class="readout is-key" data-part="pieces-readout" hidden><dt>Pieces of the set</dt><dd data-readout="pieces"></dd></div>
         </dl>
+        <p class="note disconnected-note" data-part="disconnected-note" hidden></p>
         <p class="note certified-note" data-part="certified-note" role="status" hidden></p>
       </div>
 
