@@ -2,9 +2,9 @@
 #include <string>
 
 #include "accel/beyond_box.hpp"
-#include "accel/decimal_text.hpp"
 #include "beyond_box_rules.hpp"
 #include "messages.hpp"
+#include "validation.hpp"
 
 namespace accel {
 namespace {
@@ -66,12 +66,8 @@ bool IntervalBeyondBoxParameters::set(std::string_view key, Interval value) {
 
 std::optional<InputError> IntervalBeyondBoxParameters::set_decimal(std::string_view key,
                                                                    std::string_view text) {
-  const std::vector<std::string> keys{std::string(key)};
-  const auto value = decimal_interval(text);
-  if (!value.ok()) return InputError{std::string(key) + ": " + value.error(), keys};
-  if (std::isinf(value.value().lo) || std::isinf(value.value().hi)) {
-    return messages::beyond({keys[0], keys[0], std::string(text), std::nullopt, "", keys, true});
-  }
+  const auto value = validation::decimal_parameter(key, text);
+  if (!value.ok()) return value.input_error();
   if (!set(key, value.value())) return InputError{"unknown parameter " + std::string(key), {}};
   return std::nullopt;
 }

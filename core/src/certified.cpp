@@ -591,8 +591,9 @@ bool IntervalParameterSet::set(std::string_view key, Interval value) {
   return false;
 }
 
-std::optional<InputError> IntervalParameterSet::set_decimal(std::string_view key,
-                                                            std::string_view text) {
+namespace validation {
+
+Result<Interval> decimal_parameter(std::string_view key, std::string_view text) {
   const std::vector<std::string> keys{std::string(key)};
   const auto value = decimal_interval(text);
   if (!value.ok()) return InputError{std::string(key) + ": " + value.error(), keys};
@@ -602,6 +603,15 @@ std::optional<InputError> IntervalParameterSet::set_decimal(std::string_view key
     // belongs to is not known yet.
     return messages::beyond({keys[0], keys[0], std::string(text), std::nullopt, "", keys, true});
   }
+  return value;
+}
+
+}  // namespace validation
+
+std::optional<InputError> IntervalParameterSet::set_decimal(std::string_view key,
+                                                            std::string_view text) {
+  const auto value = validation::decimal_parameter(key, text);
+  if (!value.ok()) return value.input_error();
   if (!set(key, value.value())) return InputError{"unknown parameter " + std::string(key), {}};
   const auto& names = parameter_names();
   for (std::size_t i = 0; i < names.size(); ++i) {

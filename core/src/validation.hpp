@@ -16,6 +16,7 @@
 #pragma once
 
 #include <optional>
+#include <string_view>
 
 #include "accel/bounds.hpp"
 #include "accel/parameters.hpp"
@@ -30,6 +31,9 @@ std::optional<InputError> finite_inputs(const messages::Inputs& in);
 Result<ModelFamily> family(const messages::Inputs& in);
 // Stages 2 and 4; `in` holds v and aDes or torque (and jHat, bHat for the messages).
 Result<Command> command(const messages::Inputs& in, const ModelFamily& family);
+// A parameter's decimal text as the tightest interval of doubles around it,
+// refused (naming the key) if it is no decimal or beyond the doubles.
+Result<Interval> decimal_parameter(std::string_view key, std::string_view text);
 // Stages 1 to 4.
 Result<ModelFamily> resolve_family(const messages::Inputs& in);
 Result<Case> resolve_case(const messages::Inputs& in);

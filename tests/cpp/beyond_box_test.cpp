@@ -27,22 +27,9 @@ using nlohmann::json;
 using testing::six_decimals;
 namespace ref = reference;
 
-const json& fixture() {
-  static const json f = [] {
-    std::ifstream in(testing::fixture_path("beyond_box_cases.json"));
-    return json::parse(in);
-  }();
-  return f;
-}
-
+const json& fixture() { return testing::beyond_box_fixture(); }
 BeyondBoxParameters parameters_from(const json& params) {
-  BeyondBoxParameters p;
-  for (const auto& [key, value] : params.items()) {
-    const BeyondBoxName* name = beyond_box_name(key);
-    if (!name) throw std::runtime_error("unknown key " + key);
-    p.*name->field = value.get<double>();
-  }
-  return p;
+  return testing::beyond_box_parameters_from(params);
 }
 
 BeyondBoxBounds plain(const BeyondBoxParameters& p) {

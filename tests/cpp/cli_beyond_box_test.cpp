@@ -19,19 +19,9 @@ using nlohmann::json;
 using testing::lines_of;
 using testing::run_cli;
 
-const json& fixture() {
-  static const json f = [] {
-    std::ifstream in(testing::fixture_path("beyond_box_cases.json"));
-    return json::parse(in);
-  }();
-  return f;
-}
-
+const json& fixture() { return testing::beyond_box_fixture(); }
 BeyondBoxParameters parameters_from(const json& params) {
-  BeyondBoxParameters p;
-  for (const auto& [key, value] : params.items())
-    p.*beyond_box_name(key)->field = value.get<double>();
-  return p;
+  return testing::beyond_box_parameters_from(params);
 }
 
 json pair(Interval i) { return json::array({i.lo, i.hi}); }

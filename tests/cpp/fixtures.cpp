@@ -29,6 +29,25 @@ ParameterSet parameters_from(const nlohmann::json& params) {
   return parameters;
 }
 
+const nlohmann::json& beyond_box_fixture() {
+  static const nlohmann::json fixture = [] {
+    std::ifstream in(fixture_path("beyond_box_cases.json"));
+    if (!in) throw std::runtime_error("cannot open beyond_box_cases.json");
+    return nlohmann::json::parse(in);
+  }();
+  return fixture;
+}
+
+BeyondBoxParameters beyond_box_parameters_from(const nlohmann::json& params) {
+  BeyondBoxParameters parameters;
+  for (const auto& [key, value] : params.items()) {
+    const BeyondBoxName* name = beyond_box_name(key);
+    if (!name) throw std::runtime_error("fixture has an unknown parameter " + key);
+    parameters.*name->field = value.get<double>();
+  }
+  return parameters;
+}
+
 BoxPosition position_from(const nlohmann::json& p) {
   return {p.at("sJ").get<double>(), p.at("sB").get<double>(), p.at("sD").get<double>()};
 }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "accel/beyond_box.hpp"
 #include "accel/bounds.hpp"
 #include "accel/parameters.hpp"
 
@@ -13,6 +14,9 @@ const nlohmann::json& seed_fixture();
 std::string fixture_path(const std::string& name);
 
 ParameterSet parameters_from(const nlohmann::json& params);
+// Beyond the box: its fixture (beyond_box_cases.json), and a case's params by the 20 keys.
+const nlohmann::json& beyond_box_fixture();
+BeyondBoxParameters beyond_box_parameters_from(const nlohmann::json& params);
 BoxPosition position_from(const nlohmann::json& position);
 JointModel model_from(const nlohmann::json& model);
 
