@@ -243,7 +243,10 @@ async function keyboardWalk(page) {
       const { preset, ...reset } = await state(page);
       assert.deepEqual(reset, { ...defaults, sJ: 0.5, sB: 0.5, sD: -0.5, aFrom: -2, aTo: 2, vFrom: -2, vTo: 2, actualJ: null,
         actualB: null, actualD: null, certified: false, hide: [], samples: 0, sampleSeed: 1, sampleDist: 'uniform',
-        sweep: 'aDes', pin: [], yLock: true, lock: [], lang: 'en' });
+        sweep: 'aDes', pin: [], yLock: true, lock: [], lang: 'en',
+        // Beyond the box, folded: the seed's box in every form (docs/lab.md#beyond-the-box).
+        fcMin: 0, fcMax: 0, fcHat: 0, vErr: 0, pctJ: 20, jMin: 0.8, jMax: 1.2, pctB: 50, bMin: 0.1, bMax: 0.3, dMin: -0.2,
+        jForm: 'pm', bForm: 'pm', dForm: 'pm', vFrame: 'v' });
     } else if (stop.text === 'Fullscreen') {
       await page.keyboard.press('Enter');
       await page.waitForFunction(() => document.fullscreenElement?.matches('.accel-lab'));

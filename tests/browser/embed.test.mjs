@@ -75,8 +75,8 @@ test('320 px wide with every control: no sideways scroll, and it grows with its 
   const { page, frame } = await openEmbed(lab, host, '?embed=1', { width: 320, height: 480, fit: true });
   const first = await settledHeight(page);
   assert.deepEqual(await overflow(frame), { x: 0, y: 0 });
-  // Every control, and nothing wider than the frame.
-  assert.equal(await frame.locator('.control').count(), 19);
+  // Every control (11 of them in the folded Beyond the box group), and nothing wider than the frame.
+  assert.equal(await frame.locator('.control').count(), 30);
   // (The data table for screen readers is laid out out of sight.)
   const wide = await frame.$$eval('.accel-lab *', (elements) => elements
     .filter((element) => !element.closest('.visually-hidden'))

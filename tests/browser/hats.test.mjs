@@ -37,11 +37,14 @@ function hatsOnPage() {
 
 test('every Ĵ and B̂ is a plain letter with a hat of its own, drawn over it', EVERY_ENGINE, async () => {
   const page = await openLab(lab);
+  // The folded Beyond the box group opened, so that its F̂ is drawn too.
+  await page.click('[data-part="beyond"] > summary');
   const { combining, hats } = await page.evaluate(hatsOnPage);
   assert.deepEqual(combining, []);
   const places = hats.map(({ letter, place, spoken, hidden }) => [place, letter, spoken, hidden]);
   assert.deepEqual(places, [
     ['jHat', 'J', null, 'true'], ['bHat', 'B', null, 'true'],
+    ['beyond-hint', 'F', 'compensated friction', 'true'], ['fcHat', 'F', null, 'true'],
     ['plot-caption', 'J', 'nominal inertia', 'true'], ['plot-caption', 'B', 'nominal damping', 'true'],
     ['readouts', 'J', 'nominal inertia', 'true'], ['readouts', 'B', 'nominal damping', 'true'],
     ...['J', 'B', 'J', 'J', 'B', 'B'].map((letter) => ['lesson', letter, letter === 'J' ? 'nominal inertia' : 'nominal damping', 'true']),

@@ -111,7 +111,8 @@ test('the handle: getState, setState, on("change"), link, destroy, and labs that
   assert.equal(outcome.before.aDes, -1);
   assert.deepEqual(outcome.keys.sort(), ['aDes', 'aFrom', 'aTo', 'actualB', 'actualD', 'actualJ', 'bHat', 'certified', 'dMax', 'hide',
     'jHat', 'lang', 'lock', 'preset', 'rB', 'rJ', 'sB', 'sD', 'sJ', 'v', 'vFrom', 'vTo', 'samples', 'sampleSeed', 'sampleDist', 'sweep', 'pin',
-    'yLock'].sort());
+    'yLock', 'fcMin', 'fcMax', 'fcHat', 'vErr', 'pctJ', 'jMin', 'jMax', 'pctB', 'bMin', 'bMax', 'dMin', 'jForm', 'bForm', 'dForm',
+    'vFrame'].sort());
   assert.deepEqual(outcome.afterSet.a, { ...outcome.before, aDes: 1, rJ: 0, rB: 0, dMax: 0, sJ: -1, preset: 'exact-nominal-model' });
   assert.deepEqual(outcome.afterSet.b, outcome.before);
   // a heard its own two changes (setState, the radio); b heard only its own.

@@ -70,8 +70,10 @@ test('locked: the pins, the y-axis switch, the menus and Add 100 more change not
   // force: a locked button is aria-disabled, so Playwright would wait for it.
   for (const name of ['Pin this band', 'Clear pins', 'Add 100 more']) await page.getByRole('button', { name }).click({ force: true });
   await page.locator('[data-part="yLock"] input').click({ force: true });
-  assert.deepEqual(await page.evaluate(() => [...document.querySelectorAll('label.menu[data-part] select')].map((menu) => menu.disabled)),
-    [true, true]);
+  // The two locked menus are disabled; Beyond the box's are not locked.
+  assert.deepEqual(await page.evaluate(() => Object.fromEntries([...document.querySelectorAll('label.menu[data-part] select')]
+    .map((menu) => [menu.closest('[data-part]').dataset.part, menu.disabled]))),
+  { sweep: true, sampleDist: true, vFrame: false, jForm: false, bForm: false, dForm: false });
   assert.deepEqual(await page.evaluate(() => window.accelLab.getState()), before);
   assert.equal(await page.getAttribute('[data-part="pin"]', 'aria-disabled'), 'true');
   await page.close();

@@ -98,7 +98,7 @@ const ATTRIBUTES = [
 ];
 
 // The hatted letters' spoken names (hats.js), in the lab's language.
-const HAT_NAMES = { J: 'quantity.jHat', B: 'quantity.bHat' };
+const HAT_NAMES = { J: 'quantity.jHat', B: 'quantity.bHat', F: 'quantity.fcHat' };
 
 export function translateHats(root, t) {
   for (const heard of root.querySelectorAll('.hatted > .visually-hidden')) {
