@@ -78,5 +78,13 @@ test('beyond the box: folded by default, the disconnected set as its pieces, the
   assert.equal(await page.isVisible('.candidates-group'), false);
   await page.screenshot({ path: `${SCREENSHOTS}beyond-box-disconnected.png` });
   assert.deepEqual(await axeViolations(page), []);
+  // Certified: the core's certified pieces for the numbers as typed, printed outward.
+  await page.evaluate(() => window.accelLab.setState({ certified: true }));
+  const texts = Object.fromEntries(Object.entries({ ...worked.params, fcHat: 0 }).map(([key, value]) => [key, String(value)]));
+  const certified = core.bounds({ ...texts, certified: true });
+  const outward = await readouts(page);
+  assert.equal(outward.pieces.value, certified.pieces.flat().join(','));
+  assert.equal(outward.pieces.text, '[0.014999, 0.317501] ∪ [0.628333, 1.222501] rad/s²');
+  assert.match(outward['worst-error'].text, /^at most 0\.722501/);
   await page.close();
 });

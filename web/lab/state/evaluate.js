@@ -128,22 +128,13 @@ function evaluateBeyond(core, state, mode, t) {
   return { ...beyond, bounds, sweep };
 }
 
-// The enclosure of each certified end, as the readouts show it: a tightest
-// lower end is the largest double below the exact value, so the exact value
-// lies between it and the next double up (likewise the upper end and the
-// worst error); otherwise only the hull is known.
-const steps = new Float64Array(1);
-const bits = new BigInt64Array(steps.buffer);
-function nextToward(x, up) {
-  if (!Number.isFinite(x)) return x;
-  if (x === 0) return up ? Number.MIN_VALUE : -Number.MIN_VALUE;
-  steps[0] = x;
-  bits[0] += (x > 0) === up ? 1n : -1n;
-  return steps[0];
-}
-function certifiedEnds({ acceleration: [lo, hi], worstError, tightest }) {
-  const ends = tightest ? { acceleration: [[lo, nextToward(lo, true)], [nextToward(hi, false), hi]] }
-    : { acceleration: [[lo, hi], [lo, hi]] };
-  if (worstError !== undefined) ends.worstError = [tightest ? Math.max(0, nextToward(worstError, false)) : 0, worstError];
+// Each certified end's enclosure, as the readouts read it. The beyond-box
+// bound encloses each end from outside only (for the typed decimals its ends
+// are over their intervals), so an end is known to lie within the hull and no
+// digits are claimed: the readouts show the outward interval, and the worst
+// error as "at most".
+function certifiedEnds({ acceleration, worstError }) {
+  const ends = { acceleration: [acceleration, acceleration] };
+  if (worstError !== undefined) ends.worstError = [0, worstError];
   return ends;
 }
