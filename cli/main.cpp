@@ -68,7 +68,9 @@ Output:
 
 --batch lines use the keys jHat, bHat, rJ, rB, dMax (or jMin, jMax, bMin, bMax,
 dMin, dMax), v, and aDes or torque; the answer is {"torque", "numerator",
-"acceleration", "worstError"} or {"error": "..."}. A line with "certified": true
+"acceleration", "worstError"} or {"error": "..."}. A line with any of fcMin,
+fcMax, fcHat, vErr, vMeasured, pctJ, pctB is answered by the beyond-box bound:
+{"torque", "torqueRange", "acceleration", "worstError", "pieces"}. A line with "certified": true
 is answered with certified bounds, and its values may be numbers (that double
 exactly) or decimal strings ("0.2", the real 0.2): {"torque": [lo, hi],
 "numerator", "acceleration", "worstError" (an upper bound), "tightest" (whether
