@@ -143,3 +143,21 @@ test('random beyond-box cases: the WebAssembly core agrees with the native CLI b
   assert.deepEqual(mismatches.slice(0, 3), []);
   assert.ok(errors > 100 && errors < lines.length / 3, `${errors} errors`);
 });
+
+test('the beyond-box binding leaks nothing: handles and malloc bytes stay as they were', () => {
+  const { params } = fixture.cases[0];
+  const { aDes, ...box } = params;
+  const warm = () => {
+    core.bounds(params);
+    core.bounds({ ...params, certified: true });
+    core.sweep(box, { from: -1, to: 1, points: 11 });
+    assert.throws(() => core.bounds({ ...params, fcMin: -1 }), AccelInputError);
+  };
+  warm();
+  const before = core.memoryUsage();
+  for (let i = 0; i < 5000; ++i) warm();
+  const after = core.memoryUsage();
+  assert.equal(after.valHandles, before.valHandles);
+  assert.equal(after.mallocBytes, before.mallocBytes);
+  assert.equal(aDes, 0.5);
+});
