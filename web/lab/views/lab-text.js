@@ -30,6 +30,14 @@ const TEXTS = [
   ['[data-part="sweep"] option[value="v"]', 'sweep.v'],
   ['.sweep-title:nth-of-type(1)', 'sweep.aDesOver'],
   ['.sweep-title:nth-of-type(2)', 'sweep.vOver'],
+  ['[data-part="beyond"] > summary', 'beyond.summary'],
+  ['[data-part="beyond-hint"]', 'beyond.hint'],
+  ['[data-part="vFrame"] > span', 'beyond.vFrame'],
+  ...['v', 'measured'].map((name) => [`[data-part="vFrame"] option[value="${name}"]`, `beyond.vFrame.${name}`]),
+  ...[['j', ['pm', 'range', 'pct']], ['b', ['pm', 'range', 'pct']], ['d', ['pm', 'range']]].flatMap(([p, forms]) => [
+    [`[data-part="${p}Form"] > span`, `beyond.${p}Form`],
+    ...forms.map((form) => [`[data-part="${p}Form"] option[value="${form}"]`, `beyond.${p}Form.${form}`]),
+  ]),
   ['[data-group="position"] > legend', 'position.legend'],
   ['[data-group="position"] > p.hint:not([data-part])', 'position.hint'],
   ['[data-part="actual-hint"]', 'actual.hint'],
@@ -44,6 +52,7 @@ const TEXTS = [
   ...['band', 'nominal', 'selected'].map((name, i) => [`[data-part="legend"] > li:nth-child(${i + 1}) > span`, `legend.${name}`]),
   ['[data-part="sample-legend"] > span', 'legend.sampled'],
   ['[data-part="pin-legend"] > span', 'legend.pinned'],
+  ['[data-part="gap-legend"] > span', 'legend.gap'],
   ['[data-part="legend"] > li:last-child > span', 'legend.marker'],
   ['[data-part="plot-empty"]', 'plot.empty'],
   ['[data-part="copy-link"]', 'actions.copyLink'],
@@ -59,6 +68,7 @@ const TEXTS = [
   [readoutTerm('numerator'), 'readout.numerator'],
   [readoutTerm('acceleration'), 'readout.acceleration'],
   [readoutTerm('worst-error'), 'readout.worst'],
+  [readoutTerm('pieces'), 'readout.pieces'],
   [readoutTerm('sampled-range'), 'samples.range'],
   [readoutTerm('sample-coverage'), 'samples.coverage'],
   ['[data-part="pin-readouts"] > .readout-subtitle', 'pins.title'],
@@ -88,7 +98,7 @@ const ATTRIBUTES = [
 ];
 
 // The hatted letters' spoken names (hats.js), in the lab's language.
-const HAT_NAMES = { J: 'quantity.jHat', B: 'quantity.bHat' };
+const HAT_NAMES = { J: 'quantity.jHat', B: 'quantity.bHat', F: 'quantity.fcHat' };
 
 export function translateHats(root, t) {
   for (const heard of root.querySelectorAll('.hatted > .visually-hidden')) {
