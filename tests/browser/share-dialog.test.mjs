@@ -248,14 +248,33 @@ test('the language menu switches every word at run time and keeps the state; no 
     await page.waitForFunction((code) => document.documentElement.lang === code, lang);
     assert.deepEqual(await state(page), { ...before, lang });
     assert.equal(await page.textContent('[data-preset="negative-acceleration"]'), t('preset.negative-acceleration'));
-    assert.equal(await page.getAttribute('#lab-aDes-slider', 'aria-valuetext'), `${t('quantity.aDes')} minus 1.00 ${t('unit.acceleration')}`);
+    // Both write a decimal comma, and an interval's ends apart by a semicolon.
+    assert.equal(await page.getAttribute('#lab-aDes-slider', 'aria-valuetext'), `${t('quantity.aDes')} minus 1,00 ${t('unit.acceleration')}`);
+    assert.equal(await page.textContent('[data-readout="acceleration"]'), '[-1,625000; -0,583333] rad/s²');
+    assert.equal(await page.inputValue('#lab-aDes-box'), '-1');
+    assert.equal(await page.inputValue('#lab-rB-box'), '0,1');
     const words = await pageWords(page);
+    assert.deepEqual(words.match(/\d\.\d+/g), null, `${lang}: a decimal point shown`);
     const left = englishRuns(LANGUAGES[lang].messages).filter((run) => words.includes(run));
     assert.deepEqual([...new Set(left)], [], lang);
     // The address keeps the language, once the input has paused.
     await page.waitForFunction((code) => location.search.includes(`lang=${code}`), lang);
     if (SCREENSHOTS) await page.screenshot({ path: `${SCREENSHOTS}lab-${lang}.png`, fullPage: true });
   }
+  // German typing: "1,5" is 1.5, ↓ ↑ step it, the link keeps a point.
+  await page.fill('#lab-jHat-box', '1,5');
+  await page.waitForFunction(() => window.accelLab.getState().jHat === 1.5);
+  await page.focus('#lab-jHat-box');
+  await page.keyboard.press('ArrowUp');
+  await page.waitForFunction(() => window.accelLab.getState().jHat === 1.51);
+  assert.equal(await page.inputValue('#lab-jHat-box'), '1,51');
+  assert.equal((await readouts(page)).acceleration.value, exactBounds({ ...defaults, jHat: 1.51, aDes: -1 }).acceleration);
+  await page.waitForFunction(() => location.search.includes('jHat=1.51'));
+  // Two marks are no number: the message, not a guess.
+  await page.fill('#lab-jHat-box', '1.000,5');
+  await page.waitForFunction(() => Number.isNaN(window.accelLab.getState().jHat));
+  assert.equal(await page.textContent('#lab-jHat-message'), LANGUAGES.de.messages['error.enterNumber']);
+  await page.fill('#lab-jHat-box', '1');
   // And back, the numbers as they were.
   await page.evaluate(() => window.accelLab.setState({ lang: 'en' }));
   await page.waitForFunction(() => document.documentElement.lang === 'en');

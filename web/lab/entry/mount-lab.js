@@ -28,6 +28,7 @@ import { typedPatch } from '../state/typed-numbers.js';
 import { queryFor } from '../state/url.js';
 import { createWaiting } from '../views/waiting.js';
 import { translator } from '../state/i18n.js';
+import { localNumbers } from '../state/decimal-comma.js';
 import { LAB_EVENTS, createLabEvents } from '../state/lab-events.js';
 import { lockedChanges, studentPatch } from '../state/locks.js';
 import { createLabTools } from '../views/lab-tools.js';
@@ -218,7 +219,7 @@ export async function mountLab(element, options = {}) {
     moreSamples.sync(current);
     pinControls.sync(current);
     waiting.render(current.hide, current.lang);
-    showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
+    showNote(part('global-error'), localNumbers(controls.showErrors(result.errors, lastEdited, current.lang).join(' '), current.lang));
     readouts.render(result);
     sampleReadouts.render(result);
     pinReadouts.render(result);

@@ -1,7 +1,8 @@
 // The lab's languages and their message catalogues (web/lab/i18n/*.js):
 // every word the lab shows or says comes from a catalogue; numbers do not,
-// they are printed by format.js and the core and read the same in every
-// language, as links and the CSV do. A catalogue holds every key English
+// they are printed by format.js and the core, and written with the
+// language's decimal mark where they are shown (decimal-comma.js), while
+// links and the CSV keep one form. A catalogue holds every key English
 // has (tests/node/i18n.test.mjs), so a missing one is a test failure, not an
 // English word on a German page. Messages are plain text with three marks:
 // {{name}} a value put in, _{x} a subscript, [[x]] a key (rich-text.js).
@@ -10,9 +11,9 @@ import en from '../i18n/en.js';
 import es from '../i18n/es.js';
 
 export const LANGUAGES = Object.freeze({
-  en: Object.freeze({ name: 'English', messages: en }),
-  es: Object.freeze({ name: 'Español', messages: es }),
-  de: Object.freeze({ name: 'Deutsch', messages: de }),
+  en: Object.freeze({ name: 'English', messages: en, decimalComma: false }),
+  es: Object.freeze({ name: 'Español', messages: es, decimalComma: true }),
+  de: Object.freeze({ name: 'Deutsch', messages: de, decimalComma: true }),
 });
 export const LANGUAGE_CODES = Object.freeze(Object.keys(LANGUAGES));
 

@@ -9,6 +9,7 @@
 // an alert of its own. A hidden part is said to be hidden, so a reveal is
 // news too.
 import { fixedText, spoken } from './format.js';
+import { localNumbers } from '../state/decimal-comma.js';
 import { translator } from '../state/i18n.js';
 
 const SETTLE_MS = 600;
@@ -66,7 +67,7 @@ export function createAnnouncer(element) {
       }
       clearTimeout(timer);
       timer = setTimeout(() => {
-        element.textContent = announcement(current, said, t);
+        element.textContent = localNumbers(announcement(current, said, t), result.lang);
         said = current;
       }, SETTLE_MS);
     },

@@ -12,6 +12,7 @@ import {
 import { caseSentence } from './case-text.js';
 import { hatNodes } from './hats.js';
 import { bandText, quantityText, rangeText, sixDecimals } from './format.js';
+import { localNumbers, usesDecimalComma } from '../state/decimal-comma.js';
 import { translator } from '../state/i18n.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { sampledModelsPlot, setSampledModels } from './sampled-models-plot.js';
@@ -178,7 +179,8 @@ function options({ plugins, ...extra }) {
       tooltip: {
         callbacks: {
           title: (items) => `a_des = ${quantityText(items[0].parsed.x, UNIT_TEXT.acceleration)}`,
-          label: (item) => `${translator(languages.get(item.chart))(TIP_KEYS[item.dataset.label])} = ${pointText(item)}`,
+          label: (item) => localNumbers(`${translator(languages.get(item.chart))(TIP_KEYS[item.dataset.label])} = ${pointText(item)}`,
+            languages.get(item.chart)),
         },
       },
       legend: { display: false },
@@ -223,7 +225,7 @@ export function captionLines({ certified, round, bounds, actual, sweep, shown, l
   let atRequest = t('chart.atRequest', { value: quantityText(state.aDes, unit) });
   if (said.length) atRequest += ` ${said.join(` ${t('list.and')} `)}`;
   if (held.length) atRequest += `${said.length ? ';' : t('chart.heldOnly')} ${hiddenClause(t, held)}`;
-  return [`${caseSentence(state)}.`, `${atRequest}.`];
+  return [`${caseSentence(state)}.`, `${atRequest}.`].map((line) => localNumbers(line, lang));
 }
 
 // The plot's shape in words, for its description: the band at both ends of
@@ -263,6 +265,10 @@ export function plot(chart, result, state) {
   roundings.set(chart, result.round);
   languages.set(chart, result.lang);
   const t = translator(result.lang);
+  // Ticks in the language's writing (decimal-comma.js): Chart.js formats
+  // them with Intl for options.locale; a comma language groups no digits.
+  chart.options.locale = usesDecimalComma(result.lang) ? result.lang : 'en-US';
+  for (const scale of [chart.options.scales.x, chart.options.scales.y]) scale.ticks.format = usesDecimalComma(result.lang) ? { useGrouping: false } : undefined;
   chart.options.scales.x.title.text = t('chart.x', { unit: UNIT_TEXT.acceleration });
   chart.options.scales.y.title.text = t('chart.y', { unit: UNIT_TEXT.acceleration });
   const sets = chart.data.datasets;
@@ -290,7 +296,7 @@ export function plot(chart, result, state) {
     chart.options.plugins.requestLine.x = now;
     Object.assign(chart.options.scales.x, { min: sweep.x[0], max: sweep.x.at(-1) });
     chart.options.scales.x.title.text = t(sweep.axis.titleKey, { unit: sweep.axis.unit });
-    chart.options.plugins.tooltip.callbacks.title = (items) => `${sweep.axis.symbol} = ${quantityText(items[0].parsed.x, sweep.axis.unit)}`;
+    chart.options.plugins.tooltip.callbacks.title = (items) => localNumbers(`${sweep.axis.symbol} = ${quantityText(items[0].parsed.x, sweep.axis.unit)}`, result.lang);
     Object.assign(chart.options.scales.y, limits);
   }
   chart.update('none');
@@ -334,7 +340,7 @@ export function createChart(canvas, { emptyNote, captionText, description, legen
         span.append(...hatNodes(`${line} `));
         return span;
       }));
-      description.textContent = [shapeSentence(result), samplesSentence(result.samples, result.lang)].filter(Boolean).join(' ');
+      description.textContent = localNumbers([shapeSentence(result), samplesSentence(result.samples, result.lang)].filter(Boolean).join(' '), result.lang);
     },
     destroy() {
       scheme.removeEventListener('change', toScreen);

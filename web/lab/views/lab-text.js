@@ -107,7 +107,7 @@ export function translateLab(root, t) {
   }
   for (const control of root.querySelectorAll('.control[data-key]')) {
     control.querySelector('.control-name').textContent = t(`quantity.${control.dataset.key}`);
-    const box = control.querySelector('input[type="number"]');
+    const box = control.querySelector('input.number-box');
     if (QUANTITIES[control.dataset.key].initial === null) box.placeholder = t('actual.empty');
   }
   for (const button of root.querySelectorAll('button[data-preset]')) button.textContent = t(`preset.${button.dataset.preset}`);

@@ -28,7 +28,7 @@ export function createLockView(root, idFor) {
     control.classList.toggle('is-locked', locked);
     const inputs = [...control.querySelectorAll('input')];
     inputs.forEach((input) => mark(input, locked));
-    const box = control.querySelector('input[type="number"]');
+    const box = control.querySelector('input.number-box');
     if (box) box.readOnly = locked;
     const id = idFor(`${control.dataset.key ?? control.dataset.part}-lock`);
     let noteElement = root.querySelector(`[id="${id}"]`);

@@ -3,6 +3,7 @@
 // and how far the current band's ends lie from it.
 import { MAX_PINS, pinLabel, pinOf } from '../state/pins.js';
 import { presetSlug } from '../state/presets.js';
+import { localNumbers } from '../state/decimal-comma.js';
 import { translator } from '../state/i18n.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { NEAREST, bandText, fixedText } from './format.js';
@@ -25,7 +26,7 @@ export function createPinControls({ pin, clear }, state, hasBand) {
 }
 
 // One pin's line: "1 (dotted) Negative acceleration: [−1.625000, −0.583333] rad/s²; now − pinned: a_min +…, a_max +…"
-function pinItem(pinned, index, bounds, t) {
+function pinItem(pinned, index, bounds, t, lang) {
   const item = document.createElement('li');
   const name = document.createElement('span');
   name.className = 'pin-name';
@@ -35,12 +36,12 @@ function pinItem(pinned, index, bounds, t) {
   value.dataset.readout = 'pinned-acceleration';
   value.dataset.pin = String(index + 1);
   if (pinned.error) {
-    value.textContent = t('pin.noBand', { error: pinned.error });
+    value.textContent = localNumbers(t('pin.noBand', { error: pinned.error }), lang);
     value.dataset.value = '';
   } else {
     const [lo, hi] = pinned.now;
     const [dLo, dHi] = [bounds.acceleration[0] - lo, bounds.acceleration[1] - hi];
-    value.textContent = t('pin.now', { band: bandText(lo, hi, UNIT_TEXT.acceleration, NEAREST), lo: signed(dLo), hi: signed(dHi) });
+    value.textContent = localNumbers(t('pin.now', { band: bandText(lo, hi, UNIT_TEXT.acceleration, NEAREST), lo: signed(dLo), hi: signed(dHi) }), lang);
     value.dataset.value = `${dLo},${dHi}`;
     value.dataset.pinned = `${lo},${hi}`;
   }
@@ -53,7 +54,7 @@ export function createPinReadouts({ group, list }) {
     render({ pins = [], bounds, lang }) {
       const t = translator(lang);
       group.hidden = pins.length === 0 || !bounds;
-      list.replaceChildren(...(bounds ? pins.map((pinned, i) => pinItem(pinned, i, bounds, t)) : []));
+      list.replaceChildren(...(bounds ? pins.map((pinned, i) => pinItem(pinned, i, bounds, t, lang)) : []));
     },
   };
 }

@@ -8,6 +8,7 @@
 // A certified band's ends are printed outward: the table is where a reader
 // finds each point's enclosure, and the caption says so. A hidden part
 // (hidden-parts.js) has no column.
+import { localNumbers } from '../state/decimal-comma.js';
 import { translator } from '../state/i18n.js';
 import { sixDecimals } from './format.js';
 
@@ -81,8 +82,9 @@ export function createPlotTable({ toggle, region, bandWords }) {
     while (rows.length > count) rows.pop().remove();
     const cells = columns.reduce((sum, { headings }) => sum + headings.length, 0);
     while (rows.length < count) rows.push(body.appendChild(newRow(cells)));
-    rows.forEach((row, i) => columns.flatMap((column) => column.texts(latest, i)).forEach((text, j) => {
+    rows.forEach((row, i) => columns.flatMap((column) => column.texts(latest, i)).forEach((invariant, j) => {
       const cell = row.cells[j];
+      const text = localNumbers(invariant, latest.lang);
       if (cell.textContent !== text) cell.textContent = text;
     }));
   }

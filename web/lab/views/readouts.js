@@ -8,6 +8,7 @@
 // says what that means, and in plain mode where rounding could show. A
 // hidden group (data-shows names its part, hidden-parts.js) is emptied and
 // hidden, not filled.
+import { localNumbers } from '../state/decimal-comma.js';
 import { translator } from '../state/i18n.js';
 import { QUANTITIES, UNIT_TEXT } from '../state/quantities.js';
 import { quantityText, rangeText, valueText, withUnit } from './format.js';
@@ -62,10 +63,11 @@ function certifiedMark(enclosure, t) {
   return mark;
 }
 
-// shown: { text, enclosure } (format.js); values: a number, or its [lo, hi].
-function show(element, { text, enclosure }, values, t) {
-  element.textContent = text;
-  if (enclosure) element.append(certifiedMark(enclosure, t));
+// shown: { text, enclosure } (format.js); values: a number, or its [lo, hi],
+// kept invariant in data-value while the text is in lang's writing.
+function show(element, { text, enclosure }, values, t, lang = 'en') {
+  element.textContent = localNumbers(text, lang);
+  if (enclosure) element.append(certifiedMark(localNumbers(enclosure, lang), t));
   element.dataset.value = [values].flat().map(String).join(',');
 }
 
@@ -112,7 +114,8 @@ function extremesSentence(candidates, t) {
 export function createReadouts(root) {
   // The words of the result being shown (its language).
   let t = translator('en');
-  const put = (element, text, values) => show(element, text, values, t);
+  let lang = 'en';
+  const put = (element, text, values) => show(element, text, values, t, lang);
   const readout = (name) => root.querySelector(`[data-readout="${name}"]`);
   const named = ['torque', 'numerator', 'acceleration', 'worst-error', 'selected-j', 'selected-b', 'selected-d',
     'selected-acceleration', 'selected-error', 'selected-inside'];
@@ -165,7 +168,7 @@ export function createReadouts(root) {
     const phrases = boxPhrases(model, actual, bounds.box, t);
     put(elements['selected-inside'], { text: '', enclosure: null }, actual.insideBox);
     elements['selected-inside'].append(...phrases.map((phrase, i) => Object.assign(document.createElement('span'), {
-      textContent: i < phrases.length - 1 ? `${phrase}; ` : phrase,
+      textContent: localNumbers(i < phrases.length - 1 ? `${phrase}; ` : phrase, lang),
     })));
     outsideNote.hidden = actual.insideBox;
   }
@@ -174,6 +177,7 @@ export function createReadouts(root) {
     render(result) {
       const { bounds, model, shown } = result;
       t = translator(result.lang);
+      lang = result.lang;
       [...Object.values(elements), ...cells, ...boxEnds].forEach(clear);
       cells.forEach((cell) => delete cell.dataset.attains);
       extremes.textContent = '';
@@ -181,7 +185,7 @@ export function createReadouts(root) {
       for (const group of groups) group.hidden = !shown[group.dataset.shows];
       allHidden.hidden = groups.some((group) => !group.hidden);
       root.classList.toggle('is-certified', result.certified);
-      showNote(note, shown.readouts ? readoutNote(result, t) : '');
+      showNote(note, shown.readouts ? localNumbers(readoutNote(result, t), lang) : '');
       if (bounds && shown.readouts) renderBounds(bounds, result);
       if (bounds && shown.candidates) renderCandidates(bounds, result);
       if (model && shown.selected) renderSelected(result);

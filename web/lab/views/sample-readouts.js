@@ -5,6 +5,7 @@
 import { MAX_SAMPLES, MORE_SAMPLES } from '../state/sampled-models.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { NEAREST, bandText } from './format.js';
+import { countText, localNumbers } from '../state/decimal-comma.js';
 import { translate } from '../state/i18n.js';
 
 // A share below 1 never reads 100 %: it is cut, not rounded, to a tenth of a percent.
@@ -14,10 +15,11 @@ export function coverageText(coverage) {
 }
 
 // "10,000 uniform models (seed 1)", "300 corner models (seed 1)"; a count, not
-// a number of the core's, so it is grouped as the language groups digits.
+// a number of the core's, so it is grouped as the language groups digits
+// (countText: "10 000" where the decimal mark is a comma).
 export function samplesPhrase({ count, distribution, seed }, lang = 'en') {
   const key = `samples.${distribution}${count === 1 ? 'One' : ''}`;
-  return translate(lang, key, { count: count.toLocaleString(lang === 'en' ? 'en-US' : lang), seed });
+  return translate(lang, key, { count: countText(count, lang), seed });
 }
 
 // For the plot's description and the CSV: what the samples reach at the request.
@@ -37,9 +39,9 @@ export function createSampleReadouts({ group, range, coverage, sentence, legend,
         for (const element of [range, coverage]) Object.assign(element, { textContent: '' }).dataset.value = '';
         return;
       }
-      range.textContent = bandText(...samples.range, UNIT_TEXT.acceleration, NEAREST);
+      range.textContent = localNumbers(bandText(...samples.range, UNIT_TEXT.acceleration, NEAREST), lang);
       range.dataset.value = samples.range.map(String).join(',');
-      coverage.textContent = coverageText(samples.coverage);
+      coverage.textContent = localNumbers(coverageText(samples.coverage), lang);
       coverage.dataset.value = String(samples.coverage * 100);
       title.textContent = translate(lang, 'samples.title', { models: samplesPhrase(samples, lang) });
       sentence.textContent = translate(lang, samples.distribution === 'corners' ? 'samples.atCorners' : 'samples.inside');

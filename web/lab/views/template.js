@@ -241,7 +241,7 @@ const CONTROL = `
   </div>
   <div class="control-inputs">
     <input type="range">
-    <input type="number" inputmode="decimal">
+    <input class="number-box" type="number" inputmode="decimal">
     <span class="unit"></span>
   </div>
   <p class="control-message" role="alert"></p>
