@@ -16,6 +16,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { pathToFileURL } from 'node:url';
+import { translate } from '../../web/lab/state/i18n.js';
 import { practiceCase } from '../../web/lesson/check/practice.js';
 import {
   SCREENSHOTS, VIEWPORTS, axeViolations, core, cspViolations, fixtures, openEmbed, openLab, readouts, recordViolations,
@@ -323,8 +324,8 @@ test('progress: answers and predictions survive a reload; Start over clears them
   await refusing.close();
 });
 
-test('an embedded step and exercise post their attempts to a host on another origin, and nothing else', async () => {
-  const { page, frame } = await openEmbed(lab, host, 'lesson.html?step=negative-acceleration&embed=1', { width: 720, height: 600, fit: true });
+test('an embedded step and exercise post their attempts to a host on another origin, with events=1 as accel-lab:event too', async () => {
+  const { page, frame } = await openEmbed(lab, host, 'lesson.html?step=negative-acceleration&embed=1&events=1', { width: 720, height: 600, fit: true });
   // Only the step and its lab are in the frame; the lab waits, set up by the link.
   assert.deepEqual(await frame.$$eval('[data-step], [data-exercise]', (elements) => elements.map((e) => e.dataset.step ?? e.dataset.exercise)), ['negative-acceleration']);
   assert.equal(await frame.isVisible('.lesson-lab [data-action="reveal"]'), true);
@@ -339,17 +340,27 @@ test('an embedded step and exercise post their attempts to a host on another ori
     { origin, message: { type: 'accel-lab:attempt', version: 1, step: 'negative-acceleration', correct: true, answers: { inertia: 'j-min' } } },
   ]);
   await page.screenshot({ path: `${SCREENSHOTS}lesson-embed-step-after.png` });
-  assert.deepEqual(await page.evaluate(() => window.otherMessages), []);
+  // events=1: each attempt also in the lab's versioned envelope (docs/embedding.md), with the lab's state.
+  const events = await page.evaluate(() => window.otherMessages);
+  assert.deepEqual(events.map(({ state, ...event }) => event), [false, true].map((correct) => ({
+    type: 'accel-lab:event', version: 1, name: 'attempt',
+    detail: { step: 'negative-acceleration', correct, answers: { inertia: correct ? 'j-min' : 'j-max' } },
+  })));
+  for (const { state } of events) assert.deepEqual([state.aDes, state.lang, state.hide], [-1, 'en', []]);
   assert.deepEqual(page.problems, []);
   await page.close();
 
-  const embedded = await openEmbed(lab, host, 'lesson.html?exercise=1&embed=1', { width: 640, height: 480, fit: true });
+  // In German, typed with decimal commas; without events=1, the attempt alone.
+  const embedded = await openEmbed(lab, host, 'lesson.html?exercise=1&embed=1&lang=de', { width: 640, height: 480, fit: true });
+  assert.equal(await embedded.frame.evaluate(() => document.documentElement.lang), 'de');
   await answerExercise(embedded.frame, '1', { torque: 'x', aMin: '', aMax: '', worstError: '' });
-  await answerExercise(embedded.frame, '1', { torque: '-1.4', aMin: '-1.25', aMax: '-5/6', worstError: '0.25' });
+  assert.equal(await embedded.frame.textContent('[data-answer-error="torque"]'), translate('de', 'lessonMsg.answer.notAllowed', { shown: 'x' }));
+  await answerExercise(embedded.frame, '1', { torque: '-1,4', aMin: '-1,25', aMax: '-5/6', worstError: '0,25' });
   await embedded.page.waitForFunction(() => window.attempts.length === 1);
   assert.deepEqual((await embedded.page.evaluate(() => window.attempts))[0].message, {
-    type: 'accel-lab:attempt', version: 1, exercise: '1', correct: true, answers: { torque: '-1.4', aMin: '-1.25', aMax: '-5/6', worstError: '0.25' },
+    type: 'accel-lab:attempt', version: 1, exercise: '1', correct: true, answers: { torque: '-1,4', aMin: '-1,25', aMax: '-5/6', worstError: '0,25' },
   });
+  assert.match(await embedded.frame.textContent('[data-exercise="1"] [data-feedback]'), /^Alle Zahlen stimmen\. a_?min kommt von N_?min\/J_?min/);
   assert.equal(await embedded.frame.locator('.accel-lab').count(), 0, 'no lab for an exercise');
   await embedded.page.screenshot({ path: `${SCREENSHOTS}lesson-embed-exercise.png` });
   assert.deepEqual(await embedded.page.evaluate(() => window.otherMessages), []);

@@ -283,6 +283,53 @@ test('the language menu switches every word at run time and keeps the state; no 
   await page.close();
 });
 
+// The lesson, as a German class opens it and switches to Spanish: with a
+// checked comparison, a wrong exercise and an unsorted sorting task, so its
+// messages are read too; the answers and the progress stay across the switch.
+test('the lesson in German, then Spanish by its menu: every word and message, lang and dir, decimal commas', async () => {
+  const page = await openLab(both.lab, 'lesson.html?lang=de', { viewport: { width: 1280, height: 900 } });
+  await page.waitForSelector('body[data-ready="true"]');
+  await page.evaluate(() => {
+    document.querySelector('[data-step="negative-acceleration"] input[value="j-max"]').click();
+    document.querySelector('[data-step="negative-acceleration"] [data-check]').click();
+    for (const [key, text] of [['torque', '-1,2'], ['aMin', '-1,5'], ['aMax', '-0,8'], ['worstError', '0,5']]) {
+      const input = document.getElementById(`exercise-1-${key}`);
+      input.value = text;
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    }
+    document.querySelector('[data-exercise="1"] [data-check]').click();
+    document.querySelector('[data-exercise="sources"] [data-check]').click();
+  });
+  const feedback = () => page.evaluate(() => [...document.querySelectorAll('[data-feedback]')].map((f) => f.textContent).filter(Boolean));
+  for (const lang of ['de', 'es']) {
+    const messages = LANGUAGES[lang].messages;
+    if (lang !== 'de') {
+      await page.evaluate((code) => {
+        const menu = document.getElementById('lesson-language');
+        menu.value = code;
+        menu.dispatchEvent(new Event('change', { bubbles: true }));
+      }, lang);
+    }
+    await page.waitForFunction((code) => document.documentElement.lang === code && window.accelLab.getState().lang === code, lang);
+    assert.deepEqual(await page.evaluate(() => [document.documentElement.dir, document.title]), ['ltr', messages['lessonText.document.1']]);
+    const shownFeedback = await feedback();
+    assert.equal(shownFeedback.length, 3, lang);
+    assert.ok(shownFeedback[0].startsWith(messages['lessonMsg.notHeld']), shownFeedback[0]);
+    assert.ok(shownFeedback.includes(messages['lessonMsg.sortUnchecked']), lang);
+    // The answers typed in German are still there, read with their commas.
+    assert.equal(await page.inputValue('#exercise-1-aMin'), '-1,5');
+    const words = await pageWords(page);
+    const left = englishRuns(messages).filter((run) => words.includes(run));
+    assert.deepEqual([...new Set(left)], [], lang);
+    assert.deepEqual(words.match(/\d\.\d+/g), null, `${lang}: a decimal point shown`);
+    assert.ok(words.includes('[0,8; 1,2] kg·m²'), `${lang}: the box with a decimal comma`);
+    await page.waitForFunction((code) => location.search.includes(`lang=${code}`), lang);
+    if (SCREENSHOTS) await page.screenshot({ path: `${SCREENSHOTS}lesson-${lang}.png`, fullPage: true });
+  }
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('an embed is light in a dark-mode browser unless its link says dark, and the full page follows the system', chromiumOnly('colour-scheme emulation'), async () => {
   const panel = (page) => page.$eval('.accel-lab .panel', (p) => getComputedStyle(p).backgroundColor);
   for (const [query, scheme, colour] of [['?embed=1', 'light', 'rgb(255, 255, 255)'], ['?embed=1&theme=dark', 'dark', 'rgb(24, 32, 42)'],

@@ -1,7 +1,8 @@
 // The message catalogues (web/lab/i18n/*.js): each language has exactly
 // English's keys, the same values put in ({{name}}) and the same marks
 // (_{x}, [[x]], the slot), none empty; and every key the lab's code asks for
-// by name is in English, so no page can ask for a message no catalogue has.
+// by name is in English, so no page can ask for a message no catalogue has:
+// the lab's and the lesson's code, and lesson.html's data-text keys.
 import assert from 'node:assert/strict';
 import { readFile, readdir } from 'node:fs/promises';
 import { test } from 'node:test';
@@ -39,16 +40,24 @@ test('a message puts its values in and refuses an unknown key', () => {
 
 // Every literal key in the lab's code: t('x'), translate(lang, 'x'), words('x'),
 // the tables of lab-text.js, and the keys built from a prefix and a name.
-test('every message key the lab asks for is in the catalogues', async () => {
-  const root = new URL('../../web/lab/', import.meta.url);
-  const files = (await readdir(root, { recursive: true })).filter((name) => name.endsWith('.js') && !name.startsWith('i18n'));
+test('every message key the lab and the lesson ask for is in the catalogues', async () => {
+  const roots = ['../../web/lab/', '../../web/lesson/'].map((path) => new URL(path, import.meta.url));
+  const files = (await Promise.all(roots.map(async (root) => (await readdir(root, { recursive: true }))
+    .filter((name) => name.endsWith('.js') && !name.startsWith('i18n')).map((name) => new URL(name, root))))).flat();
   const asked = new Set();
-  for (const name of files) {
-    const text = await readFile(new URL(name, root), 'utf8');
+  for (const file of files) {
+    const text = await readFile(file, 'utf8');
     for (const match of text.matchAll(/\b(?:t|words|translate\(\w+(?:\.\w+)*\??,)\(?\s*'([a-z][\w.-]*)'/g)) asked.add(match[1]);
     for (const match of text.matchAll(/\[\s*(?:`[^`]*`|'[^']*'),\s*(?:'[\w-]+',\s*)?'([a-z][\w]*\.[\w.]+)'\]/g)) asked.add(match[1]);
     for (const match of text.matchAll(/t\((?:[^()]*\? )?'([a-z]+\.[\w.]+)' : '([a-z]+\.[\w.]+)'/g)) asked.add(match[1]).add(match[2]);
+    // Message keys as values (the lesson's tables of them) and data-text keys.
+    for (const match of text.matchAll(/'(lessonMsg\.[\w.]+)'/g)) asked.add(match[1]);
+    for (const match of text.matchAll(/text: '([a-z][\w]*\.[\w.]+)'/g)) asked.add(match[1]);
   }
+  const lessonPage = await readFile(new URL('../../public/lesson.html', import.meta.url), 'utf8');
+  const pageKeys = [...lessonPage.matchAll(/data-text="([^"]+)"/g)].map((match) => match[1]);
+  assert.ok(pageKeys.length > 150, `lesson.html has ${pageKeys.length} keys`);
+  [...pageKeys, 'lessonText.document.1'].forEach((key) => asked.add(key));
   assert.ok(asked.size > 60, `found ${asked.size} keys`);
   const missing = [...asked].filter((key) => !(key in en) && !key.endsWith('.'));
   assert.deepEqual(missing, []);
@@ -61,6 +70,8 @@ test('every message key the lab asks for is in the catalogues', async () => {
     ...[...HIDEABLE_PARTS, 'positions', 'reset', 'actions', 'reveal'].map((part) => `part.${part}`),
     ...['inertia', 'damping', 'torque', 'velocity', 'acceleration'].map((unit) => `unit.${unit}`),
     ...['light', 'dark', 'auto'].map((theme) => `share.theme.${theme}`),
+    ...(await import('../../web/lesson/check/sources.js')).KINDS.flatMap((kind) => [`lessonMsg.kind.${kind}`, `lessonMsg.kind.${kind}.changes`]),
+    ...Object.keys((await import('../../web/lesson/check/sources.js')).EXAMPLES).map((name) => `lessonMsg.example.${name}`),
   ];
   assert.deepEqual(built.filter((key) => !(key in en)), []);
 });

@@ -7,7 +7,8 @@
 // ({} for change). targetOrigin is '*': the host's origin is unknown, and
 // the lab sends nothing the link did not already say or the student did not
 // do on screen. The lab still acts on no message it receives.
-const EVENT_MESSAGE = { type: 'accel-lab:event', version: 1 };
+// The lesson posts its attempts in the same envelope (web/lesson/state/attempts.js).
+export const EVENT_MESSAGE = Object.freeze({ type: 'accel-lab:event', version: 1 });
 // A drag fires many changes a second; the host hears where it stopped.
 const CHANGE_PAUSE_MS = 400;
 

@@ -11,9 +11,9 @@ import en from '../i18n/en.js';
 import es from '../i18n/es.js';
 
 export const LANGUAGES = Object.freeze({
-  en: Object.freeze({ name: 'English', messages: en, decimalComma: false }),
-  es: Object.freeze({ name: 'Español', messages: es, decimalComma: true }),
-  de: Object.freeze({ name: 'Deutsch', messages: de, decimalComma: true }),
+  en: Object.freeze({ name: 'English', messages: en, dir: 'ltr', decimalComma: false }),
+  es: Object.freeze({ name: 'Español', messages: es, dir: 'ltr', decimalComma: true }),
+  de: Object.freeze({ name: 'Deutsch', messages: de, dir: 'ltr', decimalComma: true }),
 });
 export const LANGUAGE_CODES = Object.freeze(Object.keys(LANGUAGES));
 

@@ -1,27 +1,50 @@
-// A catalogue message as nodes: _{x} a subscript, [[x]] a key, {{slot}} the
-// element's own child marked data-part (a number the lab fills, kept as it
-// is), and Ĵ, B̂ with hats every engine draws. Messages are the lab's own
-// constant text, yet are only ever written as text nodes: no HTML is parsed.
+// A catalogue message as nodes: _{x} a subscript, [[x]] a key, **x** strong,
+// __x__ emphasis, `x` code, ^^x^^ a cited title, {{slot}} the element's own
+// child marked data-part (a number the lab fills, kept as it is) and
+// {{name}} its descendant marked data-slot="name" (the lesson's numbers,
+// links and buttons, each moved, never rebuilt), and Ĵ, B̂ with hats every
+// engine draws. Messages are the lab's own constant text, yet are only ever
+// written as text nodes: no HTML is parsed.
 import { drawHats } from './hats.js';
 
-const MARK = /_\{([^}]*)\}|\[\[(.*?)\]\]|\{\{slot\}\}/g;
+const MARK = /_\{([^}]*)\}|\[\[(.*?)\]\]|\{\{(\w+)\}\}|\*\*(.+?)\*\*|__(.+?)__|`([^`]*)`|\^\^(.+?)\^\^/g;
+// The element each mark's group makes (group 3, a slot, makes none).
+const TAGS = [null, 'sub', 'kbd', null, 'strong', 'em', 'code', 'cite'];
+// Marks whose contents may hold marks of their own.
+const NESTING = new Set(['strong', 'em', 'cite']);
 
-// text into element, replacing what it held but its slot.
-export function setRichText(element, text) {
-  const slot = element.querySelector(':scope > [data-part]');
-  const fragment = document.createDocumentFragment();
+function append(parent, text, slotOf) {
   let at = 0;
   for (const match of text.matchAll(MARK)) {
-    fragment.append(text.slice(at, match.index));
-    if (match[1] !== undefined) fragment.append(Object.assign(document.createElement('sub'), { textContent: match[1] }));
-    else if (match[2] !== undefined) fragment.append(Object.assign(document.createElement('kbd'), { textContent: match[2] }));
-    else if (slot) fragment.append(slot);
+    parent.append(text.slice(at, match.index));
+    const group = match.findIndex((part, i) => i > 0 && part !== undefined);
+    if (group === 3) {
+      const slot = slotOf(match[3]);
+      if (slot) parent.append(slot);
+    } else {
+      const element = document.createElement(TAGS[group]);
+      if (NESTING.has(TAGS[group])) append(element, match[group], slotOf);
+      else element.textContent = match[group];
+      parent.append(element);
+    }
     at = match.index + match[0].length;
   }
-  fragment.append(text.slice(at));
-  drawHats(fragment);
+  parent.append(text.slice(at));
+}
+
+// text into element, replacing what it held but its slots. hats: false
+// leaves Ĵ and B̂ as they are typed (the lesson's text).
+export function setRichText(element, text, { hats = true } = {}) {
+  const part = element.querySelector(':scope > [data-part]');
+  const named = new Map([...element.querySelectorAll('[data-slot]')]
+    .filter((slot) => slot.parentElement.closest('[data-slot], [data-text]') === element.closest('[data-text]') || slot.parentElement === element)
+    .map((slot) => [slot.dataset.slot, slot]));
+  const fragment = document.createDocumentFragment();
+  append(fragment, text, (name) => (name === 'slot' ? part : named.get(name)));
+  if (hats) drawHats(fragment);
   element.replaceChildren(fragment);
 }
 
 // The message without its marks, for an attribute or a plain label.
-export const plainText = (text) => text.replace(/_\{([^}]*)\}/g, '_$1').replace(/\[\[(.*?)\]\]/g, '$1');
+export const plainText = (text) => text.replace(/_\{([^}]*)\}/g, '_$1').replace(/\[\[(.*?)\]\]/g, '$1')
+  .replace(/\*\*(.+?)\*\*|__(.+?)__|\^\^(.+?)\^\^/g, '$1$2$3').replace(/`([^`]*)`/g, '$1');

@@ -2,7 +2,9 @@
 // the selected model), the case the core is asked about, and how a
 // prediction is graded. The right choice is worked out from the core's
 // result when the student checks, never stored, and the feedback says why
-// with the core's numbers, pointing at what the band shows.
+// with the core's numbers, pointing at what the band shows. t words it in
+// the lesson's language (English by default, as the Node tests read it).
+import { translator } from '../../lab/state/i18n.js';
 import { POSITIONS, findPreset, presetParameters } from '../../lab/state/presets.js';
 import { outsidePhrases } from '../../lab/views/model-text.js';
 import { parseAnswer } from './answer-parser.js';
@@ -17,25 +19,25 @@ export const INTERIOR = POSITIONS.find((position) => position.name === 'Interior
 // The Python example's joint outside the box.
 const OUTSIDE_MODEL = { j: 0.1, b: 0.2, d: 0 };
 
-const held = (correct) => (correct ? 'Your prediction held.' : 'Your prediction did not hold.');
+const ENGLISH = translator('en');
+const held = (correct, t) => t(correct ? 'lessonMsg.held' : 'lessonMsg.notHeld');
 const range = ([lo, hi]) => `[${s(lo)}, ${s(hi)}]`;
 
-function chosenOnly(answers, key) {
-  return answers[key] ? { value: answers[key] } : { error: 'Choose an answer first.' };
+function chosenOnly(answers, key, t) {
+  return answers[key] ? { value: answers[key] } : { error: t('lessonMsg.chooseFirst') };
 }
 
-function negativeAcceleration(core, params, answers) {
+function negativeAcceleration(core, params, answers, t) {
   const bounds = core.bounds(params);
   const lowest = extremeQuotient(bounds, 'min');
   const ends = new Set(bounds.candidates.filter((candidate) => candidate.attainsMin).map((candidate) => candidate.inertia));
   const right = ends.size === 2 ? 'both' : `j-${[...ends][0]}`;
   const correct = answers.inertia === right;
-  const sign = bounds.numerator[1] < 0 ? ` The numerator is negative throughout (N ∈ ${range(bounds.numerator)} N·m), so dividing by the smaller J gives the larger magnitude.` : '';
+  const sign = bounds.numerator[1] < 0 ? t('lessonMsg.negative.sign', { numerator: range(bounds.numerator) }) : '';
   return {
     correct,
-    text: `${held(correct)} The most negative acceleration is a_min = ${quotientName(lowest)} = ${s(lowest.acceleration)} rad/s², `
-      + `the lower edge of the band at a_des = ${s(params.aDes)}.${sign} At other requests N can take either sign: `
-      + 'checking all four quotients needs no guess.',
+    text: t('lessonMsg.negative', { held: held(correct, t), quotient: quotientName(lowest), value: s(lowest.acceleration),
+      aDes: s(params.aDes), sign }),
   };
 }
 
@@ -45,24 +47,23 @@ function signsOf([lo, hi]) {
   if (lo < 0) return 'negative';
   return 'zero-only';
 }
-const SIGN_WORDS = { both: 'both signs are possible', positive: 'never negative', negative: 'never positive', 'zero-only': 'only zero' };
+const SIGN_WORDS = { both: 'lessonMsg.signs.both', positive: 'lessonMsg.signs.positive', negative: 'lessonMsg.signs.negative',
+  'zero-only': 'lessonMsg.signs.zeroOnly' };
 
-function zeroCommand(core, params, answers) {
+function zeroCommand(core, params, answers, t) {
   const bounds = core.bounds(params);
   const right = signsOf(bounds.acceleration);
   const correct = answers.signs === right;
-  const ends = ['min', 'max'].map((end) => `a_${end} = ${quotientName(extremeQuotient(bounds, end))}`).join(' and ');
+  const [min, max] = ['min', 'max'].map((end) => quotientName(extremeQuotient(bounds, end)));
   return {
     correct,
-    text: `${held(correct)} At a_des = ${s(params.aDes)} the band runs from ${s(bounds.acceleration[0])} to `
-      + `${s(bounds.acceleration[1])} rad/s²: ${SIGN_WORDS[right]}. The nominal model predicts ${s(params.aDes)}, but with B anywhere `
-      + `in [B_min, B_max] and d in [−D, D], N = τ − B v + d ranges over ${range(bounds.numerator)} N·m, across zero. `
-      + `The ends are ${ends}: the smaller inertia makes either sign larger.`,
+    text: t('lessonMsg.zero', { held: held(correct, t), aDes: s(params.aDes), lo: s(bounds.acceleration[0]), hi: s(bounds.acceleration[1]),
+      signs: t(SIGN_WORDS[right]), numerator: range(bounds.numerator), min, max }),
   };
 }
 
 // The width of the interval at the step's request, against the default example's request.
-function inertiaOnly(core, params, answers) {
+function inertiaOnly(core, params, answers, t) {
   const { aDes: referenceRequest } = presetParameters(findPreset('default-example'));
   const at = core.bounds(params);
   const reference = core.bounds({ ...params, aDes: referenceRequest });
@@ -73,15 +74,12 @@ function inertiaOnly(core, params, answers) {
   const correct = answers.width === right;
   return {
     correct,
-    text: `${held(correct)} At a_des = ${s(params.aDes)} the interval is ${range(at.acceleration)} rad/s², `
-      + `against ${range(reference.acceleration)} at a_des = ${s(referenceRequest)}. `
-      + `With r_B = D = 0 the numerator is N = τ − B̂ v = Ĵ a_des, here ${range(at.numerator)} N·m, and N/J is then the same `
-      + 'for every J. The inertia error enters as (Ĵ − J) a_des / J: it is multiplied by the request, so the band pinches '
-      + 'to a point where a_des = 0.',
+    text: t('lessonMsg.inertiaOnly', { held: held(correct, t), aDes: s(params.aDes), range: range(at.acceleration),
+      reference: range(reference.acceleration), referenceRequest: s(referenceRequest), numerator: range(at.numerator) }),
   };
 }
 
-function exactNominal(core, params, answers) {
+function exactNominal(core, params, answers, t) {
   const bounds = core.bounds(params);
   const [lo, hi] = bounds.acceleration;
   let right = 'around-nominal';
@@ -90,14 +88,12 @@ function exactNominal(core, params, answers) {
   const selected = core.actual(params, core.selectedModel(params, INTERIOR)).acceleration;
   return {
     correct,
-    text: `${held(correct)} With r_J = r_B = D = 0 the box holds a single joint, the nominal one: at a_des = ${s(params.aDes)}, `
-      + `a ∈ ${range(bounds.acceleration)} rad/s². The band has collapsed onto the dashed nominal line, and the selected `
-      + `model lies on it too (${s(selected)} rad/s²): every position in the box is now the nominal joint.`,
+    text: t('lessonMsg.exactNominal', { held: held(correct, t), aDes: s(params.aDes), range: range(bounds.acceleration), selected: s(selected) }),
   };
 }
 
-function outsideBox(core, params, answers) {
-  const number = parseAnswer(answers.acceleration ?? '');
+function outsideBox(core, params, answers, t) {
+  const number = parseAnswer(answers.acceleration ?? '', t);
   if ('error' in number) return { errors: { acceleration: number.error } };
   const bounds = core.bounds(params);
   const actual = core.actual(params, OUTSIDE_MODEL);
@@ -106,14 +102,12 @@ function outsideBox(core, params, answers) {
   if (actual.insideBox) right = actual.acceleration >= lo && actual.acceleration <= hi ? 'inside' : 'contradicts';
   const accelerationRight = isClose(number.value, actual.acceleration);
   const correct = accelerationRight && answers.verdict === right;
-  const outside = outsidePhrases(OUTSIDE_MODEL, actual, bounds.box);
-  const yours = accelerationRight ? '' : ` (your ${s(number.value)} is off by ${s(Math.abs(number.value - actual.acceleration))})`;
+  const outside = outsidePhrases(OUTSIDE_MODEL, actual, bounds.box, t);
+  const yours = accelerationRight ? '' : t('lessonMsg.outside.yours', { value: s(number.value), off: s(Math.abs(number.value - actual.acceleration)) });
   return {
     correct,
-    text: `${held(correct)} Its acceleration is a = (τ − B v + d) / J = ${s(actual.acceleration)} rad/s²${yours}: in the lab its `
-      + `orange line leaves the band ${range(bounds.acceleration)} at a_des = ${s(params.aDes)}. But ${outside.join(' and ')}: this joint is not `
-      + 'in the box, so the bound makes no claim about it. There is no contradiction: the joint breaks the assumption that '
-      + 'gives the bound its meaning.',
+    text: t('lessonMsg.outside', { held: held(correct, t), value: s(actual.acceleration), yours, range: range(bounds.acceleration),
+      aDes: s(params.aDes), outside: outside.join(` ${t('list.and')} `) }),
   };
 }
 
@@ -156,13 +150,13 @@ export const STEP_NAMES = Object.keys(COMPARISONS);
 
 /**
  * Grades a prediction: { errors } when an answer is missing or not a
- * number (nothing is committed then), else { correct, text }.
+ * number (nothing is committed then), else { correct, text }, in t's words.
  */
-export function gradeComparison(core, name, answers) {
+export function gradeComparison(core, name, answers, t = ENGLISH) {
   const comparison = COMPARISONS[name];
   const choices = comparison.answers.filter((key) => key !== 'acceleration');
-  const errors = Object.fromEntries(choices.map((key) => [key, chosenOnly(answers, key)])
+  const errors = Object.fromEntries(choices.map((key) => [key, chosenOnly(answers, key, t)])
     .filter(([, chosen]) => 'error' in chosen).map(([key, chosen]) => [key, chosen.error]));
   if (Object.keys(errors).length > 0) return { errors };
-  return comparison.grade(core, comparison.params, answers);
+  return comparison.grade(core, comparison.params, answers, t);
 }

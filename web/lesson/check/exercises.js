@@ -16,15 +16,9 @@ export const EXERCISES = {
 
 // Exercise 2's question: can the interval justify "negative with 50 %
 // probability"? The box is a set of allowed models with no distribution on
-// it, so no: whatever the symmetry of its ends.
+// it, so no: whatever the symmetry of its ends. The words are message keys.
 export const PROBABILITY_QUESTION = {
   right: 'no-distribution',
-  explanation: 'The box only says which J, B and d are allowed. It gives no distribution over them, so it cannot say '
-    + 'how often a is negative: symmetric ends are a fact about the extremes, not about probabilities. A probability '
-    + 'would need a probability model of J, B and d, which this lesson does not have.',
-  wrong: {
-    symmetric: 'Symmetric ends say how far a can go each way, not how often it goes there.',
-    independent: 'Independence is a statement about probabilities, and the box has none; it allows every combination '
-      + 'without saying how likely any is.',
-  },
+  explanation: 'lessonMsg.probability.explanation',
+  wrong: { symmetric: 'lessonMsg.probability.symmetric', independent: 'lessonMsg.probability.independent' },
 };

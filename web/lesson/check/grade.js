@@ -15,9 +15,10 @@ import { isClose } from './tolerance.js';
  *   correct:  every answer right,
  *   findings: what is wrong and why (mistakes.js), empty when correct,
  *   truth:    the core's values and its bounds.
+ * t and lang: the sentences' words and the decimal mark read (English by default).
  */
-export function gradeAnswers(core, params, keys, texts) {
-  const parsed = Object.fromEntries(keys.map((key) => [key, parseAnswer(texts[key] ?? '')]));
+export function gradeAnswers(core, params, keys, texts, t = undefined, lang = 'en') {
+  const parsed = Object.fromEntries(keys.map((key) => [key, parseAnswer(texts[key] ?? '', t, lang)]));
   const errors = Object.fromEntries(keys.filter((key) => 'error' in parsed[key]).map((key) => [key, parsed[key].error]));
   if (Object.keys(errors).length > 0) return { errors, correct: false };
 
@@ -30,7 +31,7 @@ export function gradeAnswers(core, params, keys, texts) {
     values,
     right,
     correct: wrong.length === 0,
-    findings: recogniseMistakes(core, params, values, truth, wrong),
+    findings: recogniseMistakes(core, params, values, truth, wrong, t),
     truth,
   };
 }

@@ -4,12 +4,16 @@
 // and compares: nothing here is a canned answer, so the same recognisers
 // work for the exercises and for any practice numbers. An answer is
 // explained by the first recogniser that matches it; a wrong answer none
-// explains gets how far off it is.
+// explains gets how far off it is. t words the findings (English by default).
+import { translator } from '../../lab/state/i18n.js';
 import { shortText as s } from './number-text.js';
 import { isClose } from './tolerance.js';
 
 // The answers an exercise can ask for, as the lesson writes them.
 export const ANSWER_SYMBOLS = { torque: 'τ', aMin: 'a_min', aMax: 'a_max', worstError: 'the worst error' };
+// ... in t's words: only the worst error has a name rather than a symbol.
+export const answerSymbol = (key, t) => (key === 'worstError' ? t('lessonMsg.worstError') : ANSWER_SYMBOLS[key]);
+const ENGLISH = translator('en');
 
 const BOX_KEYS = ['jHat', 'bHat', 'rJ', 'rB', 'dMax'];
 const box = (params) => Object.fromEntries(BOX_KEYS.map((key) => [key, params[key]]));
@@ -32,7 +36,7 @@ const gaveRange = (answers, [lo, hi]) => gave(answers, 'aMin', lo) && gave(answe
 const rangeDiffers = (range, truth) => differs(range[0], truth.aMin) || differs(range[1], truth.aMax);
 
 // τ = Ĵ a_des without + B̂ v. The core's torque at v = 0 is exactly Ĵ a_des.
-function dampingForgotten(core, params, answers, truth) {
+function dampingForgotten(core, params, answers, truth, t) {
   const findings = [];
   const torque = core.bounds({ ...params, v: 0 }).torque;
   if (!differs(torque, truth.torque)) return findings;
@@ -40,8 +44,7 @@ function dampingForgotten(core, params, answers, truth) {
     findings.push({
       kind: 'damping-forgotten',
       keys: ['torque'],
-      text: `τ = ${s(answers.torque)} is Ĵ a_des alone. The command also compensates nominal damping: `
-        + `τ = Ĵ a_des + B̂ v, and B̂ v is not zero at v = ${s(params.v)}.`,
+      text: t('lessonMsg.dampingForgotten.torque', { torque: s(answers.torque), v: s(params.v) }),
     });
   }
   const range = rangeFor(core, params, params.v, torque);
@@ -49,14 +52,14 @@ function dampingForgotten(core, params, answers, truth) {
     findings.push({
       kind: 'damping-forgotten',
       keys: ['aMin', 'aMax'],
-      text: `Your a_min and a_max are the range for τ = Ĵ a_des = ${s(torque)}, without B̂ v; with the full τ they change.`,
+      text: t('lessonMsg.dampingForgotten.range', { torque: s(torque) }),
     });
   }
   return findings;
 }
 
 // v taken as |v| (or its sign flipped) in τ, in −B v, or in both.
-function velocitySignDropped(core, params, answers, truth) {
+function velocitySignDropped(core, params, answers, truth, t) {
   const findings = [];
   const { v } = params;
   if (v === 0) return findings;
@@ -65,7 +68,7 @@ function velocitySignDropped(core, params, answers, truth) {
     findings.push({
       kind: 'velocity-sign',
       keys: ['torque'],
-      text: `τ = ${s(answers.torque)} is what v = ${s(-v)} would give. Here v = ${s(v)}, so B̂ v is ${v < 0 ? 'negative' : 'positive'}.`,
+      text: t(v < 0 ? 'lessonMsg.velocitySign.torqueNegative' : 'lessonMsg.velocitySign.torquePositive', { torque: s(answers.torque), flipped: s(-v), v: s(v) }),
     });
   }
   const ranges = [
@@ -77,8 +80,7 @@ function velocitySignDropped(core, params, answers, truth) {
     findings.push({
       kind: 'velocity-sign',
       keys: ['aMin', 'aMax'],
-      text: `Your range uses v = ${s(-v)} (in τ or in −B v) where v = ${s(v)}. Keep the sign of v: `
-        + 'with v < 0, larger damping makes the numerator larger.',
+      text: t('lessonMsg.velocitySign.range', { flipped: s(-v), v: s(v) }),
     });
   }
   return findings;
@@ -87,11 +89,11 @@ function velocitySignDropped(core, params, answers, truth) {
 // The rule "N_min/J_max, N_max/J_min", right for nonnegative numerators,
 // applied to a negative one.
 const SHORTCUT = [
-  { key: 'aMin', numerator: 'min', inertia: 'max', why: 'the larger inertia gives the smaller magnitude: N_min/J_max is not the most negative quotient' },
-  { key: 'aMax', numerator: 'max', inertia: 'min', why: 'dividing by the smaller inertia makes it more negative, not larger' },
+  { key: 'aMin', numerator: 'min', inertia: 'max', why: 'lessonMsg.otherEnd.min' },
+  { key: 'aMax', numerator: 'max', inertia: 'min', why: 'lessonMsg.otherEnd.max' },
 ];
 
-function otherInertiaEnd(core, params, answers, truth) {
+function otherInertiaEnd(core, params, answers, truth, t) {
   const { numerator, candidates } = truth.bounds;
   return SHORTCUT.flatMap(({ key, numerator: end, inertia, why }) => {
     const quotient = candidates.find((c) => c.numerator === end && c.inertia === inertia).acceleration;
@@ -100,24 +102,23 @@ function otherInertiaEnd(core, params, answers, truth) {
     return [{
       kind: 'other-inertia-end',
       keys: [key],
-      text: `${ANSWER_SYMBOLS[key]} = ${s(answers[key])} is N_${end}/J_${inertia}. N_${end} = ${s(n)} is negative, so ${why}. `
-        + 'Compare all four quotients.',
+      text: t('lessonMsg.otherEnd', { symbol: ANSWER_SYMBOLS[key], answer: s(answers[key]), end, inertia, n: s(n), why: t(why) }),
     }];
   });
 }
 
-function endsSwapped(core, params, answers, truth) {
+function endsSwapped(core, params, answers, truth, t) {
   if (!differs(truth.aMin, truth.aMax) || !gaveRange(answers, [truth.aMax, truth.aMin])) return [];
   return [{
     kind: 'ends-swapped',
     keys: ['aMin', 'aMax'],
-    text: 'Your a_min and a_max are swapped: a_min is the lower end, the most negative acceleration the box allows.',
+    text: t('lessonMsg.endsSwapped'),
   }];
 }
 
 // A range taken to be centred on a_des: one end mirrored from the other, or
 // the worst error taken as half the width.
-function symmetricAssumed(core, params, answers, truth) {
+function symmetricAssumed(core, params, answers, truth, t) {
   const { aDes } = params;
   const findings = [];
   const mirrored = { aMin: 2 * aDes - truth.aMax, aMax: 2 * aDes - truth.aMin };
@@ -126,8 +127,7 @@ function symmetricAssumed(core, params, answers, truth) {
       findings.push({
         kind: 'symmetric-range',
         keys: [key],
-        text: `${ANSWER_SYMBOLS[key]} = ${s(answers[key])} mirrors ${other} about a_des = ${s(aDes)}. The range need not be `
-          + 'symmetric about a_des: find each end from its own quotient.',
+        text: t('lessonMsg.mirrored', { symbol: ANSWER_SYMBOLS[key], answer: s(answers[key]), other, aDes: s(aDes) }),
       });
     }
   }
@@ -136,15 +136,14 @@ function symmetricAssumed(core, params, answers, truth) {
     findings.push({
       kind: 'symmetric-range',
       keys: ['worstError'],
-      text: `${s(answers.worstError)} is half the width of the range. The worst error is the larger of |a_min − a_des| `
-        + 'and |a_max − a_des|; the two are equal only when the range is centred on a_des.',
+      text: t('lessonMsg.halfWidth', { answer: s(answers.worstError) }),
     });
   }
   return findings;
 }
 
 // The worst error from the nearer end, or from the student's own range.
-function worstErrorSlips(core, params, answers, truth) {
+function worstErrorSlips(core, params, answers, truth, t) {
   if (answers.worstError === undefined) return [];
   const { aDes } = params;
   const nearer = Math.min(Math.abs(truth.aMin - aDes), Math.abs(truth.aMax - aDes));
@@ -152,7 +151,7 @@ function worstErrorSlips(core, params, answers, truth) {
     return [{
       kind: 'nearer-end',
       keys: ['worstError'],
-      text: `${s(answers.worstError)} is the distance to the nearer end. The worst error is the larger of |a_min − a_des| and |a_max − a_des|.`,
+      text: t('lessonMsg.nearerEnd', { answer: s(answers.worstError) }),
     }];
   }
   if (answers.aMin === undefined || answers.aMax === undefined) return [];
@@ -161,7 +160,7 @@ function worstErrorSlips(core, params, answers, truth) {
     return [{
       kind: 'follows-from-range',
       keys: ['worstError'],
-      text: 'Your worst error follows correctly from your a_min and a_max: put those right and it will be too.',
+      text: t('lessonMsg.followsFromRange'),
     }];
   }
   return [];
@@ -169,14 +168,14 @@ function worstErrorSlips(core, params, answers, truth) {
 
 const RECOGNISERS = [dampingForgotten, velocitySignDropped, otherInertiaEnd, endsSwapped, symmetricAssumed, worstErrorSlips];
 
-function offBy(key, answer, right) {
+function offBy(key, answer, right, t) {
   const difference = answer - right;
   const percent = right === 0 ? '' : ` (${Math.abs((100 * difference) / right).toFixed(1)} %)`;
   return {
     kind: 'off',
     keys: [key],
-    text: `${key === 'worstError' ? 'The worst error' : ANSWER_SYMBOLS[key]} is too ${difference > 0 ? 'high' : 'low'} `
-      + `by ${s(Math.abs(difference))}${percent}.`,
+    text: t(difference > 0 ? 'lessonMsg.tooHigh' : 'lessonMsg.tooLow', { symbol: key === 'worstError' ? t('lessonMsg.theWorstError') : ANSWER_SYMBOLS[key],
+      by: s(Math.abs(difference)), percent }),
   };
 }
 
@@ -185,11 +184,11 @@ function offBy(key, answer, right) {
  * within tolerance. Returns the findings, in order, each { kind, keys, text };
  * every wrong key is in exactly one.
  */
-export function recogniseMistakes(core, params, answers, truth, wrong) {
+export function recogniseMistakes(core, params, answers, truth, wrong, t = ENGLISH) {
   const unexplained = new Set(wrong);
   const findings = [];
   for (const recognise of RECOGNISERS) {
-    for (const finding of recognise(core, params, answers, truth)) {
+    for (const finding of recognise(core, params, answers, truth, t)) {
       // Each wrong answer is explained once, by the first finding that
       // names it; a finding is about the wrong answers it names, and says
       // nothing if it names none left.
@@ -199,6 +198,6 @@ export function recogniseMistakes(core, params, answers, truth, wrong) {
       findings.push({ ...finding, keys });
     }
   }
-  for (const key of wrong.filter((k) => unexplained.has(k))) findings.push(offBy(key, answers[key], truth[key]));
+  for (const key of wrong.filter((k) => unexplained.has(k))) findings.push(offBy(key, answers[key], truth[key], t));
   return findings;
 }

@@ -1,32 +1,29 @@
 // The sorting task: each example's kind of error, and what each kind changes
 // in J a = τ − B v + d. Feedback after a check says, for every example, what
-// it changes; the kinds are named in the page's select lists.
-export const KINDS = {
-  parameter: { name: 'parameter uncertainty', changes: 'changes a coefficient, J or B, of J a = τ − B v + d' },
-  disturbance: { name: 'physical disturbance', changes: 'adds a real torque on the joint: the d of J a = τ − B v + d' },
-  measurement: { name: 'measurement noise', changes: 'changes the v the controller reads (and so the τ it sends), not the joint' },
-  missing: { name: 'missing physics', changes: 'needs a term or a state that J a = τ − B v + d does not have' },
-};
+// it changes; the kinds are named in the page's select lists. The words are
+// the catalogues' (lessonMsg.kind.NAME, .changes; lessonMsg.example.NAME),
+// in t's language, English by default.
+import { translator } from '../../lab/state/i18n.js';
 
-export const EXAMPLES = {
-  push: { kind: 'disturbance', why: 'A push is a torque from outside that really acts on the joint.' },
-  sensor: { kind: 'measurement', why: 'The joint moves as before; only the reported speed is off.' },
-  belt: { kind: 'missing', why: 'A stretching belt stores energy and adds a state a single rigid inertia cannot show.' },
-  inertia: { kind: 'parameter', why: 'J is in the equation; only its value is off.' },
-  friction: { kind: 'missing', why: 'Holding still until a threshold is not viscous damping: it needs a friction rule the equation lacks.' },
-  grease: { kind: 'parameter', why: 'The damping is still viscous, −B v; its coefficient B changes.' },
-};
+export const KINDS = ['parameter', 'disturbance', 'measurement', 'missing'];
+
+export const EXAMPLES = { push: 'disturbance', sensor: 'measurement', belt: 'missing', inertia: 'parameter', friction: 'missing', grease: 'parameter' };
+
+// A kind's name, for the select lists too.
+export const kindName = (kind, t) => t(`lessonMsg.kind.${kind}`);
+const changes = (kind, t) => t(`lessonMsg.kind.${kind}.changes`);
 
 // answers: { example: kind or '' }. Returns { errors } if any is unsorted,
 // else { correct, items: { example: { right, text } } }.
-export function gradeSorting(answers) {
-  const unsorted = Object.keys(EXAMPLES).filter((name) => !KINDS[answers[name]]);
-  if (unsorted.length > 0) return { errors: Object.fromEntries(unsorted.map((name) => [name, 'Choose a kind.'])) };
-  const items = Object.fromEntries(Object.entries(EXAMPLES).map(([name, { kind, why }]) => {
-    const chosen = KINDS[answers[name]];
-    const right = answers[name] === kind;
-    const verdict = right ? `Right: ${chosen.name}.` : `Not ${chosen.name} (which ${chosen.changes}): this is ${KINDS[kind].name}.`;
-    return [name, { right, text: `${verdict} ${why} This kind ${KINDS[kind].changes}.` }];
+export function gradeSorting(answers, t = translator('en')) {
+  const unsorted = Object.keys(EXAMPLES).filter((name) => !KINDS.includes(answers[name]));
+  if (unsorted.length > 0) return { errors: Object.fromEntries(unsorted.map((name) => [name, t('lessonMsg.chooseKind')])) };
+  const items = Object.fromEntries(Object.entries(EXAMPLES).map(([name, kind]) => {
+    const chosen = answers[name];
+    const right = chosen === kind;
+    const verdict = right ? t('lessonMsg.sortRight', { kind: kindName(chosen, t) })
+      : t('lessonMsg.sortWrong', { chosen: kindName(chosen, t), changes: changes(chosen, t), kind: kindName(kind, t) });
+    return [name, { right, text: t('lessonMsg.sortItem', { verdict, why: t(`lessonMsg.example.${name}`), changes: changes(kind, t) }) }];
   }));
   return { correct: Object.values(items).every((item) => item.right), items };
 }

@@ -2,13 +2,17 @@
 // mode): reads its link, mounts the one lab the comparisons drive, fills the
 // text's numbers for the lab's case, and wires every task to progress and to
 // the host's attempt messages. With embed=1 and a step or an exercise, the
-// page is that task alone (and the lab it drives), for an iframe.
+// page is that task alone (and the lab it drives), for an iframe. Its words
+// are in the link's language (lang=), switched at run time by its menu or
+// the lab's, the progress and the answers kept.
 import { reportHeight } from '../../lab/entry/embed-height.js';
 import { mountLab } from '../../lab/entry/mount-lab.js';
 import { sharedCore } from '../../lab/state/core.js';
 import { CONTROL_NAMES } from '../../lab/state/option-schema.js';
 import { INITIAL_STATE, PARAMETER_KEYS, pick } from '../../lab/state/quantities.js';
 import { ignoredNote } from '../../lab/state/url.js';
+import { LANGUAGES } from '../../lab/state/i18n.js';
+import { localNumbers } from '../../lab/state/decimal-comma.js';
 import { showNote } from '../../lab/views/note.js';
 import { followTheme } from '../../lab/views/theme.js';
 import { INTERIOR, STEP_NAMES } from '../check/comparisons.js';
@@ -23,6 +27,8 @@ import { createPractice } from '../views/practice.js';
 import { createRequestsTable } from '../views/requests-table.js';
 import { createSources } from '../views/sources.js';
 import { HIDDEN_PARTS, createSteps } from '../views/steps.js';
+import { lessonLanguage, lessonWords as t, onLessonLanguage, setLessonLanguage } from '../state/language.js';
+import { translateLesson } from '../views/lesson-text.js';
 
 // Start over puts the lab back at the lesson's case with its interior example.
 const LESSON_CASE = { preset: 'default-example', ...INTERIOR };
@@ -46,14 +52,34 @@ function summary(progress) {
   const tasks = progress.all();
   const predicted = STEP_NAMES.filter((name) => tasks[`step:${name}`]?.checked).length;
   const solved = CHECKED_TASKS.filter((name) => tasks[name]?.correct).length;
-  const practice = tasks['exercise:practice']?.solvedSeeds?.length ?? 0;
-  return `Progress: ${predicted} of ${STEP_NAMES.length} comparisons predicted, ${solved} of ${CHECKED_TASKS.length} tasks `
-    + `right, ${practice} practice ${practice === 1 ? 'exercise' : 'exercises'} solved.`;
+  const count = tasks['exercise:practice']?.solvedSeeds?.length ?? 0;
+  const practice = t(count === 1 ? 'lessonMsg.practiceSolvedOne' : 'lessonMsg.practiceSolved', { count });
+  return t('lessonMsg.progress', { predicted, steps: STEP_NAMES.length, solved, tasks: CHECKED_TASKS.length, practice });
+}
+
+// The header's language menu, each language named in itself.
+function languageMenu(onChoose) {
+  const menu = document.querySelector('[data-part="language"]');
+  for (const [code, { name }] of Object.entries(LANGUAGES)) {
+    menu.append(Object.assign(document.createElement('option'), { value: code, lang: code, textContent: name }));
+  }
+  menu.addEventListener('change', () => onChoose(menu.value));
+  return menu;
+}
+
+// The address keeps the language, as the lab's does, without a history entry.
+function keepLanguageInAddress(lang) {
+  const url = new URL(location.href);
+  if (lang === 'en') url.searchParams.delete('lang');
+  else url.searchParams.set('lang', lang);
+  if (url.href !== location.href) history.replaceState(history.state, '', url);
 }
 
 /** labPage: the address of the lab's own page, for the links to it. */
 export async function startLesson({ labPage }) {
   const { options, notes } = readLessonQuery(location.search);
+  setLessonLanguage(options.lang);
+  translateLesson(document, lessonLanguage(), t);
   const urlNote = document.getElementById('url-note');
   showNote(urlNote, ignoredNote(notes));
   document.documentElement.classList.toggle('is-embed', options.embed);
@@ -63,15 +89,18 @@ export async function startLesson({ labPage }) {
   keepOnly(main, embeddedTask(options));
   if (options.embed) reportHeight();
   document.querySelector('[data-link="lab"]').href = labPage;
-  for (const element of document.querySelectorAll('[data-part="tolerance"]')) {
-    element.textContent = `${RELATIVE_TOLERANCE * 100} %`;
-  }
+  const showTolerance = () => {
+    for (const element of document.querySelectorAll('[data-part="tolerance"]')) {
+      element.textContent = localNumbers(`${RELATIVE_TOLERANCE * 100} %`, lessonLanguage());
+    }
+  };
+  showTolerance();
 
   let core;
   try {
     core = await sharedCore();
   } catch (error) {
-    showNote(urlNote, `The lesson could not start: ${error.message}`);
+    showNote(urlNote, t('lessonMsg.couldNotStart', { message: error.message }));
     throw error;
   }
   const progress = createProgress(storageKeyFor(location));
@@ -88,11 +117,14 @@ export async function startLesson({ labPage }) {
   if (labElement) {
     labHome.append(labElement);
     lab = await mountLab(labElement, {
-      id: 'lab', embed: true, theme: 'auto', hide: HIDDEN_PARTS, controls: CONTROL_NAMES.filter((name) => name !== 'actions'), linkBase: labPage,
+      id: 'lab', embed: true, theme: 'auto', lang: lessonLanguage(), hide: HIDDEN_PARTS, controls: CONTROL_NAMES.filter((name) => name !== 'actions'), linkBase: labPage,
     });
     // The lesson's lab, for tests and the console, as on the lab's page.
     window.accelLab = lab;
   }
+
+  // With events=1 an attempt is an accel-lab:event too, with the lab's state.
+  const attemptEvents = () => ({ events: options.events, state: lab?.getState() ?? null });
 
   // The text follows the lab's case, except while a comparison waits for a prediction.
   const liveText = createLiveText(main, core);
@@ -121,10 +153,11 @@ export async function startLesson({ labPage }) {
       progress.update(`step:${name}`, { answers, checked: true, correct: result.correct });
       renderText();
       showProgress();
-      postAttempt({ step: name, correct: result.correct, answers });
+      postAttempt({ step: name, correct: result.correct, answers }, attemptEvents());
     },
   });
   lab?.on('change', (state) => {
+    setLessonLanguage(state.lang);
     if (steps.pending()) return;
     textCase = pick(state, PARAMETER_KEYS);
     renderText();
@@ -134,7 +167,8 @@ export async function startLesson({ labPage }) {
   const checked = (task, extra = () => ({})) => (result, answers) => {
     progress.update(`exercise:${task}`, { answers, checked: true, correct: result.correct, ...extra(result) });
     showProgress();
-    postAttempt({ exercise: task, correct: result.correct, answers, ...(task === 'practice' ? { seed: practice.seed() } : {}) });
+    postAttempt({ exercise: task, correct: result.correct, answers, ...(task === 'practice' ? { seed: practice.seed() } : {}) },
+      attemptEvents());
   };
   const sourcesElement = main.querySelector('[data-exercise="sources"]');
   const sources = sourcesElement && createSources(sourcesElement, { onInput: saveAnswers('exercise:sources'), onCheck: checked('sources') });
@@ -170,6 +204,25 @@ export async function startLesson({ labPage }) {
   restoreAll();
   renderText();
   showProgress();
+
+  // Another language: every word written again, the answers, the progress
+  // and the lab's state kept; the lab follows the menu, the menu the lab.
+  const menu = languageMenu(setLessonLanguage);
+  menu.value = lessonLanguage();
+  onLessonLanguage((lang) => {
+    translateLesson(document, lang, t);
+    menu.value = lang;
+    showTolerance();
+    steps?.translate();
+    sources?.translate();
+    for (const [, view] of exercises) view.translate();
+    practice?.translate();
+    renderText();
+    showProgress();
+    showNote(urlNote, ignoredNote(notes));
+    if (lab && lab.getState().lang !== lang) lab.setState({ lang });
+    keepLanguageInAddress(lang);
+  });
 
   document.querySelector('[data-action="start-over"]').addEventListener('click', () => {
     progress.clear();

@@ -4,6 +4,7 @@
 // is built only after a check, so it never shows an answer before one.
 import { UNIT_TEXT } from '../../lab/state/quantities.js';
 import { shortText as s } from '../check/number-text.js';
+import { lessonWords as t } from '../state/language.js';
 import { showMath } from './math-text.js';
 
 const DECIMALS = 12;
@@ -20,9 +21,9 @@ function row(cells) {
 }
 
 function where(value, [lo, hi]) {
-  if (value < lo) return `outside: below by ${s(lo - value)}`;
-  if (value > hi) return `outside: above by ${s(value - hi)}`;
-  return 'inside';
+  if (value < lo) return t('lessonMsg.certified.below', { by: s(lo - value) });
+  if (value > hi) return t('lessonMsg.certified.above', { by: s(value - hi) });
+  return t('lessonMsg.certified.inside');
 }
 
 export function renderCertified(container, core, params, values) {
@@ -38,16 +39,14 @@ export function renderCertified(container, core, params, values) {
 
   const details = document.createElement('details');
   const summary = document.createElement('summary');
-  summary.textContent = 'Certified view of your answer';
+  summary.textContent = t('lessonMsg.certified.summary');
   const intro = document.createElement('p');
-  intro.textContent = 'The core’s certified enclosure for these numbers as written, each end rounded outward, so it '
-    + 'contains the exact value whatever the rounding. A number inside it is a value the box can give, to the last digit '
-    + 'shown; a rounded answer can land just outside and still count as right.';
+  intro.textContent = t('lessonMsg.certified.intro');
   const table = document.createElement('table');
   const head = document.createElement('thead');
   const headings = document.createElement('tr');
-  headings.append(document.createElement('td'), ...['yours', 'certified interval', 'yours lies']
-    .map((text) => Object.assign(document.createElement('th'), { scope: 'col', textContent: text })));
+  headings.append(document.createElement('td'), ...['yours', 'interval', 'lies']
+    .map((name) => Object.assign(document.createElement('th'), { scope: 'col', textContent: t(`lessonMsg.certified.${name}`) })));
   head.append(headings);
   const body = document.createElement('tbody');
   body.append(...rows);
@@ -55,8 +54,9 @@ export function renderCertified(container, core, params, values) {
   details.append(summary, intro, table);
   if ('worstError' in values) {
     const worst = document.createElement('p');
-    const within = values.worstError <= certified.worstError ? 'yours is within it' : `yours is above it by ${s(values.worstError - certified.worstError)}`;
-    showMath(worst, `Worst error: at most ${core.formatUp(certified.worstError, DECIMALS)} rad/s² (certified); ${within}.`);
+    const within = values.worstError <= certified.worstError ? t('lessonMsg.certified.within')
+      : t('lessonMsg.certified.aboveIt', { by: s(values.worstError - certified.worstError) });
+    showMath(worst, t('lessonMsg.certified.worst', { most: core.formatUp(certified.worstError, DECIMALS), within }));
     details.append(worst);
   }
   container.replaceChildren(details);

@@ -6,24 +6,26 @@
 import { QUANTITIES, UNIT_TEXT } from '../../lab/state/quantities.js';
 import { PROBABILITY_QUESTION } from '../check/exercises.js';
 import { gradeAnswers } from '../check/grade.js';
-import { ANSWER_SYMBOLS } from '../check/mistakes.js';
+import { answerSymbol } from '../check/mistakes.js';
+import { lessonLanguage, lessonWords as t } from '../state/language.js';
 import { shortText as s } from '../check/number-text.js';
 import { extremeQuotient, quotientName } from '../check/quotients.js';
 import { renderCertified } from './certified-view.js';
 import { showMath } from './math-text.js';
 
 const PARAM_ORDER = ['jHat', 'rJ', 'bHat', 'rB', 'dMax', 'v', 'aDes'];
-const ANSWER_LABELS = {
+const answerLabel = (key) => ({
   torque: `τ (${UNIT_TEXT.torque})`,
   aMin: `a_min (${UNIT_TEXT.acceleration})`,
   aMax: `a_max (${UNIT_TEXT.acceleration})`,
-  worstError: `worst error (${UNIT_TEXT.acceleration})`,
-};
+  worstError: t('lessonMsg.worstErrorLabel', { unit: UNIT_TEXT.acceleration }),
+})[key];
 
 function paramItem(key, value) {
   const { symbol: [base, sub], unit } = QUANTITIES[key];
   const item = document.createElement('li');
-  const number = Object.assign(document.createElement('span'), { textContent: s(value) });
+  const number = document.createElement('span');
+  showMath(number, s(value));
   number.dataset.param = key;
   number.dataset.value = String(value);
   showMath(item, `${base}${sub ? `_${sub}` : ''} = `);
@@ -37,8 +39,8 @@ function boxItem(core, params) {
   const item = document.createElement('li');
   item.className = 'box-line';
   const range = ([lo, hi]) => `[${s(lo)}, ${s(hi)}]`;
-  showMath(item, `so J ∈ ${range(box.inertia)} ${UNIT_TEXT.inertia}, B ∈ ${range(box.damping)} ${UNIT_TEXT.damping}, `
-    + `d ∈ ${range(box.disturbance)} ${UNIT_TEXT.torque}`);
+  showMath(item, t('lessonMsg.boxLine', { j: `${range(box.inertia)} ${UNIT_TEXT.inertia}`, b: `${range(box.damping)} ${UNIT_TEXT.damping}`,
+    d: `${range(box.disturbance)} ${UNIT_TEXT.torque}` }));
   return item;
 }
 
@@ -47,7 +49,7 @@ function answerField(idFor, key) {
   field.className = 'answer';
   const label = document.createElement('label');
   label.htmlFor = idFor(key);
-  showMath(label, ANSWER_LABELS[key]);
+  showMath(label, answerLabel(key));
   const input = Object.assign(document.createElement('input'), {
     type: 'text', id: idFor(key), autocomplete: 'off', spellcheck: false,
   });
@@ -99,31 +101,29 @@ export function createExercise(element, core, exercise, { onInput, onCheck }) {
       inputs[key]?.setAttribute('aria-invalid', 'true');
     }
     const first = Object.keys(errors)[0];
-    feedback.textContent = Object.keys(errors).length === 1
-      ? 'Nothing was checked yet: one answer needs fixing first (see the message under it).'
-      : 'Nothing was checked yet: some answers need fixing first (see the messages under them).';
+    feedback.textContent = t(Object.keys(errors).length === 1 ? 'lessonMsg.fixOne' : 'lessonMsg.fixSome');
     (inputs[first] ?? choices[0])?.focus();
   }
 
   function choiceResult(chosen) {
     const right = chosen === PROBABILITY_QUESTION.right;
     const paragraph = document.createElement('p');
-    paragraph.textContent = `${right ? 'Right: no.' : PROBABILITY_QUESTION.wrong[chosen]} ${PROBABILITY_QUESTION.explanation}`;
+    paragraph.textContent = `${t(right ? 'lessonMsg.probability.right' : PROBABILITY_QUESTION.wrong[chosen])} ${t(PROBABILITY_QUESTION.explanation)}`;
     return { right, paragraph };
   }
 
   // Which quotient gives each end, from the core: the why of a right range.
-  const endsSentence = (bounds) => `a_min comes from ${quotientName(extremeQuotient(bounds, 'min'))} `
-    + `and a_max from ${quotientName(extremeQuotient(bounds, 'max'))}.`;
+  const endsSentence = (bounds) => t('lessonMsg.endsFrom', { min: quotientName(extremeQuotient(bounds, 'min')),
+    max: quotientName(extremeQuotient(bounds, 'max')) });
 
   function showResult(result, typed) {
     for (const key of exercise.answers) inputs[key].closest('.answer').dataset.right = String(result.right[key]);
     const rightKeys = exercise.answers.filter((key) => result.right[key]);
     const verdict = document.createElement('p');
     verdict.className = 'verdict';
-    if (result.correct) showMath(verdict, `Every number is right. ${endsSentence(result.truth.bounds)}`);
-    else if (rightKeys.length > 0) showMath(verdict, `Not yet. Right so far: ${rightKeys.map((key) => ANSWER_SYMBOLS[key]).join(', ')}.`);
-    else verdict.textContent = 'Not yet: no number is right so far.';
+    if (result.correct) showMath(verdict, t('lessonMsg.allRight', { ends: endsSentence(result.truth.bounds) }));
+    else if (rightKeys.length > 0) showMath(verdict, t('lessonMsg.rightSoFar', { keys: rightKeys.map((key) => answerSymbol(key, t)).join(', ') }));
+    else verdict.textContent = t('lessonMsg.noneRight');
     const list = document.createElement('ul');
     for (const finding of result.findings) {
       const item = document.createElement('li');
@@ -146,9 +146,9 @@ export function createExercise(element, core, exercise, { onInput, onCheck }) {
   // Grades and shows; returns { correct } or null when nothing was graded.
   function grade(typed) {
     clearResult();
-    const result = gradeAnswers(core, params, exercise.answers, typed);
+    const result = gradeAnswers(core, params, exercise.answers, typed, t, lessonLanguage());
     const errors = { ...result.errors };
-    if (exercise.choice && !typed[exercise.choice]) errors[exercise.choice] = 'Choose an answer first.';
+    if (exercise.choice && !typed[exercise.choice]) errors[exercise.choice] = t('lessonMsg.chooseFirst');
     if (Object.keys(errors).length > 0) {
       showErrors(errors);
       return null;
@@ -170,6 +170,12 @@ export function createExercise(element, core, exercise, { onInput, onCheck }) {
   }
 
   return {
+    // After a language switch: the labels, the case, and what the check said, said again.
+    translate() {
+      for (const key of exercise.answers) showMath(answersPart.querySelector(`label[for="${idFor(key)}"]`), answerLabel(key));
+      if (params) paramsList.replaceChildren(...PARAM_ORDER.map((key) => paramItem(key, params[key])), boxItem(core, params));
+      if (feedback.textContent) grade(answers());
+    },
     // A new case: its numbers shown, answers and feedback cleared.
     setCase(next) {
       params = next;

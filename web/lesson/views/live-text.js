@@ -6,6 +6,7 @@ import { AccelInputError } from '../../api/index.mjs';
 import { INTERIOR } from '../check/comparisons.js';
 import { shortText as s, sixText } from '../check/number-text.js';
 import { extremeQuotients } from '../check/quotients.js';
+import { lessonWords as t } from '../state/language.js';
 import { showMath } from './math-text.js';
 
 // Every data-live name and its text for params.
@@ -32,8 +33,8 @@ function liveValues(core, params) {
     nMax: s(bounds.numerator[1]),
     aMin: sixText(bounds.acceleration[0]),
     aMax: sixText(bounds.acceleration[1]),
-    'attains-min': `from ${extremeQuotients(bounds, 'min')}`,
-    'attains-max': `from ${extremeQuotients(bounds, 'max')}`,
+    'attains-min': t('lessonMsg.from', { quotients: extremeQuotients(bounds, 'min', t) }),
+    'attains-max': t('lessonMsg.from', { quotients: extremeQuotients(bounds, 'max', t) }),
     'nominal-acceleration': s(nominal.acceleration),
     'example-j': s(example.j),
     'example-b': s(example.b),
@@ -53,7 +54,7 @@ export function createLiveText(root, core) {
   function blank(message) {
     for (const element of elements) element.textContent = '—';
     cells.forEach((cell) => delete cell.dataset.attains);
-    if (caseWords) caseWords.textContent = `The lab’s case breaks a rule of the model, so the text shows no numbers: ${message}`;
+    if (caseWords) showMath(caseWords, t('lessonMsg.caseBroken', { message }));
   }
 
   return {
@@ -80,9 +81,8 @@ export function createLiveText(root, core) {
         }
       }
       if (caseWords) {
-        showMath(caseWords, `Worked for the lab’s case: Ĵ = ${s(params.jHat)} ± ${s(params.rJ)} kg·m², `
-          + `B̂ = ${s(params.bHat)} ± ${s(params.rB)} N·m·s/rad, D = ${s(params.dMax)} N·m, v = ${s(params.v)} rad/s, `
-          + `a_des = ${s(params.aDes)} rad/s².`);
+        showMath(caseWords, t('lessonMsg.worked', { jHat: s(params.jHat), rJ: s(params.rJ), bHat: s(params.bHat), rB: s(params.rB),
+          dMax: s(params.dMax), v: s(params.v), aDes: s(params.aDes) }));
       }
     },
   };

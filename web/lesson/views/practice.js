@@ -2,9 +2,10 @@
 // seed (practice.js), with New numbers and a link that reopens the same ones.
 import { INTERVAL_ANSWERS } from '../check/exercises.js';
 import { MAX_SEED, practiceCase } from '../check/practice.js';
+import { lessonWords as t } from '../state/language.js';
 import { createExercise } from './exercise.js';
 
-const KIND_WORDS = { 'inertia only': 'inertia uncertainty only', 'zero command': 'a zero command', 'whole box': 'the whole box' };
+const KIND_WORDS = { 'inertia only': 'lessonMsg.practice.inertiaOnly', 'zero command': 'lessonMsg.practice.zeroCommand', 'whole box': 'lessonMsg.practice.wholeBox' };
 
 const freshSeed = () => crypto.getRandomValues(new Uint32Array(1))[0] % (MAX_SEED + 1);
 
@@ -28,10 +29,13 @@ export function createPractice(element, core, { seed, onNewNumbers, onInput, onC
   const link = element.querySelector('[data-part="seed-link"]');
   let current = null;
 
+  const showWords = () => {
+    kindWords.textContent = t(KIND_WORDS[current.kind]);
+    seedWords.textContent = t('lessonMsg.practice.seed', { seed: current.seed });
+  };
   function show(next) {
     current = practiceCase(next);
-    kindWords.textContent = KIND_WORDS[current.kind];
-    seedWords.textContent = `Seed ${current.seed}.`;
+    showWords();
     link.href = seedLink(current.seed);
     element.dataset.seed = String(current.seed);
     exercise.setCase(current.params);
@@ -46,6 +50,10 @@ export function createPractice(element, core, { seed, onNewNumbers, onInput, onC
   return {
     seed: () => current.seed,
     restore: (record) => exercise.restore(record),
+    translate() {
+      showWords();
+      exercise.translate();
+    },
     newNumbers(next) {
       show(next ?? freshSeed());
       return current.seed;

@@ -6,11 +6,13 @@
 import { AccelInputError } from '../../api/index.mjs';
 import { findPreset, presetParameters } from '../../lab/state/presets.js';
 import { shortText as s, sixText } from '../check/number-text.js';
+import { lessonWords as t } from '../state/language.js';
+import { showMath } from './math-text.js';
 
 const ROWS = [
   { preset: 'default-example' },
-  { preset: 'negative-acceleration', step: 'negative-acceleration', title: 'Comparison 1' },
-  { preset: 'zero-acceleration-command', step: 'zero-acceleration-command', title: 'Comparison 2' },
+  { preset: 'negative-acceleration', step: 'negative-acceleration', number: 1 },
+  { preset: 'zero-acceleration-command', step: 'zero-acceleration-command', number: 2 },
 ].map((row) => ({ ...row, aDes: presetParameters(findPreset(row.preset)).aDes }));
 
 const interval = ([lo, hi], text) => `[${text(lo)}, ${text(hi)}]`;
@@ -18,8 +20,12 @@ const interval = ([lo, hi], text) => `[${text(lo)}, ${text(hi)}]`;
 function cells(row, texts) {
   const head = document.createElement('th');
   head.scope = 'row';
-  head.textContent = texts[0];
-  row.append(head, ...texts.slice(1).map((text) => Object.assign(document.createElement('td'), { textContent: text })));
+  showMath(head, texts[0]);
+  row.append(head, ...texts.slice(1).map((text) => {
+    const cell = document.createElement('td');
+    showMath(cell, text);
+    return cell;
+  }));
 }
 
 export function createRequestsTable(table, core) {
@@ -34,8 +40,9 @@ export function createRequestsTable(table, core) {
           cells(row, [request]);
           const cell = document.createElement('td');
           cell.colSpan = 4;
-          const link = Object.assign(document.createElement('a'), { href: `#${spec.step}`, textContent: spec.title });
-          cell.append('Predict it first in ', link, ', below.');
+          const link = Object.assign(document.createElement('a'), { href: `#${spec.step}`, textContent: t('lessonMsg.comparison', { number: spec.number }) });
+          const [before, after] = t('lessonMsg.predictFirst').split('{{comparison}}');
+          cell.append(before, link, after);
           row.append(cell);
           return row;
         }

@@ -6,10 +6,10 @@
 // the lab and says why, pointing at the band.
 import { COMPARISONS, gradeComparison } from '../check/comparisons.js';
 import { shortText as s } from '../check/number-text.js';
+import { lessonWords as t } from '../state/language.js';
 import { showMath } from './math-text.js';
 
 export const HIDDEN_PARTS = ['band', 'readouts', 'candidates', 'selected'];
-const WAITING = 'The lab under this comparison is set up. It holds back the band and its numbers until you check your prediction.';
 
 function readAnswers(element) {
   const answers = {};
@@ -28,13 +28,15 @@ const create = (tag, properties, data = {}) => {
 
 // The parts every comparison has, around its own question: Set up the lab
 // (and what it did) before the question, the check, its feedback and the
-// slot the lab moves into after it.
+// slot the lab moves into after it. The buttons' words are the lesson's
+// text (data-text), written again with the rest of it.
 function addControls(element) {
-  const setup = create('button', { type: 'button', className: 'setup', textContent: 'Set up the lab' }, { action: 'setup' });
+  const setup = create('button', { type: 'button', className: 'setup', textContent: t('lessonMsg.setUp') }, { action: 'setup', text: 'lessonMsg.setUp' });
   const status = create('p', { className: 'step-status' });
   status.setAttribute('role', 'status');
   element.querySelector('.question').before(setup, status);
-  const check = create('button', { type: 'button', className: 'check', textContent: 'Check my prediction' }, { check: '' });
+  const check = create('button', { type: 'button', className: 'check', textContent: t('lessonMsg.checkPrediction') },
+    { check: '', text: 'lessonMsg.checkPrediction' });
   const feedback = create('p', { className: 'feedback' }, { feedback: '' });
   feedback.setAttribute('role', 'status');
   const slot = create('div', { className: 'lab-slot' }, { labSlot: '' });
@@ -52,7 +54,7 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
   let pending = null;
   const setPending = (name) => {
     pending = name;
-    for (const step of steps) step.status.textContent = step.name === name ? WAITING : '';
+    for (const step of steps) step.status.textContent = step.name === name ? t('lessonMsg.waiting') : '';
     onPending(name);
   };
 
@@ -67,7 +69,7 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
     const name = element.dataset.step;
     const comparison = COMPARISONS[name];
     const values = { ...comparison.params, ...comparison.setup };
-    for (const span of element.querySelectorAll('[data-setup]')) span.textContent = s(values[span.dataset.setup]);
+    for (const span of element.querySelectorAll('[data-setup]')) showMath(span, s(values[span.dataset.setup]));
     const { setup, status, check, feedback, slot } = addControls(element);
     const step = { name, element, comparison, status, feedback, slot };
     // Waiting first, so the text holds its case while the lab changes.
@@ -88,7 +90,7 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
       const error = step.element.querySelector(`[data-answer-error="${key}"]`);
       if (error) error.textContent = message;
     }
-    step.feedback.textContent = `Nothing was checked yet: ${Object.values(errors)[0]}`;
+    step.feedback.textContent = t('lessonMsg.notChecked', { error: Object.values(errors)[0] });
   }
 
   function clearResult(step) {
@@ -107,7 +109,7 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
   function checkStep(step) {
     clearResult(step);
     const answers = readAnswers(step.element);
-    const result = gradeComparison(core, step.name, answers);
+    const result = gradeComparison(core, step.name, answers, t);
     if (result.errors) {
       showErrors(step, result.errors);
       return;
@@ -127,6 +129,21 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
 
   return {
     pending: () => pending,
+    // After a language switch: the case's numbers, the waiting note, and
+    // what a check said, said again (graded anew, nothing committed).
+    translate() {
+      for (const step of steps) {
+        const values = { ...step.comparison.params, ...step.comparison.setup };
+        for (const span of step.element.querySelectorAll('[data-setup]')) showMath(span, s(values[span.dataset.setup]));
+        if (!step.feedback.textContent) continue;
+        const checked = step.element.dataset.state === 'checked';
+        clearResult(step);
+        const result = gradeComparison(core, step.name, readAnswers(step.element), t);
+        if (result.errors) showErrors(step, result.errors);
+        else if (checked) showResult(step, result);
+      }
+      setPending(pending);
+    },
     setUp(name) {
       setPending(name);
       setUpLab(steps.find((candidate) => candidate.name === name));
@@ -143,7 +160,7 @@ export function createSteps(root, { core, lab, labElement, onPending, onInput, o
       }
       clearResult(step);
       if (!record.checked) return;
-      const result = gradeComparison(core, name, record.answers);
+      const result = gradeComparison(core, name, record.answers, t);
       if (!result.errors) showResult(step, result);
     },
     // Start over: every step unanswered, the lab back home, hidden, at the lesson's case.
