@@ -7,9 +7,10 @@ cd "$(dirname "$0")/.."
 need=()
 have_pkg() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
 # The browsers: Chromium, Firefox ESR, and WebKitGTK's MiniBrowser (in
-# libwebkit2gtk-4.1-0) with its WebDriver, on an Xvfb display (xvfb-run needs xauth).
+# libwebkit2gtk-4.1-0) with its WebDriver, on an Xvfb display (xvfb-run needs xauth);
+# poppler-utils' pdftoppm renders the printed handout to PNG (lesson.test.mjs).
 for pkg in cmake g++ clang libclang-rt-14-dev clang-format libgtest-dev nlohmann-json3-dev libgmp-dev \
-  emscripten chromium firefox-esr webkit2gtk-driver xvfb xauth; do
+  emscripten chromium firefox-esr webkit2gtk-driver xvfb xauth poppler-utils; do
   have_pkg "$pkg" || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then

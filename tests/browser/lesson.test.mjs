@@ -11,15 +11,17 @@
 // state; exercise 1 can be done with the keyboard alone. Screenshots of
 // every step before and after its reveal go to build/screenshots/lesson-*.
 import assert from 'node:assert/strict';
-import { copyFile, mkdtemp, rm } from 'node:fs/promises';
+import { execFile } from 'node:child_process';
+import { copyFile, mkdir, mkdtemp, readdir, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { pathToFileURL } from 'node:url';
+import { promisify } from 'node:util';
 import { translate } from '../../web/lab/state/i18n.js';
 import { practiceCase } from '../../web/lesson/check/practice.js';
 import {
-  SCREENSHOTS, VIEWPORTS, axeViolations, core, cspViolations, fixtures, openEmbed, openLab, readouts, recordViolations,
+  SCREENSHOTS, VIEWPORTS, axeViolations, core, cspViolations, exactBounds, fixtures, openEmbed, openLab, readouts, recordViolations,
   startLabWithHost, watchedPage,
 } from './harness.mjs';
 
@@ -452,3 +454,68 @@ test('served at /lesson.html, linked both ways; in the single file as ?page=less
   await page.close();
   await rm(folder, { recursive: true, force: true });
 });
+
+// The handout: printing the lesson (beforeprint) and print=1 lay out the
+// case, the plot at a third of an A4 page or more with the core's readouts,
+// and every task's questions with a box or a line for each answer. Printed
+// to PDF and rendered to PNG by pdftoppm (poppler-utils) for a person to
+// look at: build/screenshots/handout-*.png.
+test('the handout: the case, a plot a third of the page tall, the readouts and every question with room to answer', async () => {
+  const A4_HEIGHT_PX = (297 / 25.4) * 96;
+  const page = await openLesson('', { viewport: { width: 794, height: 1123 } });
+  await page.waitForSelector('body[data-handout="ready"]');
+  const layout = () => page.evaluate(() => {
+    const shown = (selector) => [...document.querySelectorAll(selector)].some((element) => getComputedStyle(element).display !== 'none');
+    const handout = document.querySelector('.handout');
+    return {
+      handout: shown('.handout'), lesson: shown('main.lesson'), handoutClass: document.documentElement.classList.contains('is-handout'),
+      plot: handout.querySelector('canvas').getBoundingClientRect().height,
+      acceleration: handout.querySelector('[data-readout="acceleration"]').dataset.value,
+      caseLine: handout.querySelector('.handout-case').textContent,
+      tasks: handout.querySelectorAll('.handout-task').length,
+      boxes: handout.querySelectorAll('.handout-box').length,
+      lines: handout.querySelectorAll('.handout-line').length,
+      inputs: handout.querySelectorAll('.handout-questions :is(input, select)').length,
+    };
+  });
+  assert.equal((await layout()).handout, false, 'no handout on screen');
+  await page.emulateMedia({ media: 'print' });
+  await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
+  const printed = await layout();
+  assert.deepEqual({ ...printed, plot: undefined }, {
+    handout: true, lesson: false, handoutClass: true, plot: undefined,
+    acceleration: exactBounds(fixtures.defaults).acceleration,
+    caseLine: 'Worked for the lab’s case: Ĵ = 1 ± 0.2 kg·m², B̂ = 0.2 ± 0.1 N·m·s/rad, D = 0.2 N·m, v = 1 rad/s, ades = 1 rad/s².',
+    // 5 comparisons, the sorting, 2 exercises and practice; 4+4+3+3+3 choices and 2 in exercise 2... every radio a box.
+    tasks: 9, boxes: 4 + 4 + 3 + 3 + 3 + 3, lines: 1 + 6 + 4 + 3 + 4, inputs: 0,
+  });
+  assert.ok(printed.plot >= A4_HEIGHT_PX / 3, `the plot is ${printed.plot} px of a ${A4_HEIGHT_PX} px page`);
+  const pdf = join(SCREENSHOTS, 'handout.pdf');
+  await mkdir(SCREENSHOTS, { recursive: true });
+  await page.pdf({ path: pdf, format: 'A4', printBackground: true });
+  for (const old of (await readdir(SCREENSHOTS)).filter((name) => /^handout-\d+\.png$/.test(name))) await rm(join(SCREENSHOTS, old));
+  await promisify(execFile)('pdftoppm', ['-r', '60', '-png', pdf, join(SCREENSHOTS, 'handout')]);
+  const pngs = (await readdir(SCREENSHOTS)).filter((name) => /^handout-\d+\.png$/.test(name));
+  assert.ok(pngs.length >= 3 && pngs.length <= 6, `${pngs.length} pages`);
+  await page.evaluate(() => dispatchEvent(new Event('afterprint')));
+  await page.emulateMedia({ media: 'screen' });
+  assert.deepEqual([(await layout()).handout, (await layout()).lesson], [false, true]);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+
+  // print=1: the same layout on screen, in the link's language.
+  const preview = await openLesson('?print=1&lang=de', { viewport: { width: 794, height: 1123 } });
+  await preview.waitForSelector('body[data-handout="ready"]');
+  const onScreen = await preview.evaluate(() => ({
+    lesson: getComputedStyle(document.querySelector('main.lesson')).display,
+    plot: document.querySelector('.handout canvas').getBoundingClientRect().height,
+    first: document.querySelector('.handout-task h3').textContent,
+  }));
+  assert.equal(onScreen.lesson, 'none');
+  assert.ok(onScreen.plot >= A4_HEIGHT_PX / 3, `the plot is ${onScreen.plot} px`);
+  assert.equal(onScreen.first, translate('de', 'lessonText.negativeAcceleration.1'));
+  if (SCREENSHOTS) await preview.screenshot({ path: `${SCREENSHOTS}handout-screen-de.png`, fullPage: true });
+  assert.deepEqual(preview.problems, []);
+  await preview.close();
+});
+

@@ -29,6 +29,7 @@ import { createSources } from '../views/sources.js';
 import { HIDDEN_PARTS, createSteps } from '../views/steps.js';
 import { lessonLanguage, lessonWords as t, onLessonLanguage, setLessonLanguage } from '../state/language.js';
 import { translateLesson } from '../views/lesson-text.js';
+import { createHandout } from '../views/handout.js';
 
 // Start over puts the lab back at the lesson's case with its interior example.
 const LESSON_CASE = { preset: 'default-example', ...INTERIOR };
@@ -80,6 +81,12 @@ export async function startLesson({ labPage }) {
   const { options, notes } = readLessonQuery(location.search);
   setLessonLanguage(options.lang);
   translateLesson(document, lessonLanguage(), t);
+  // The handout's layout: for printing, before any chart repaints for paper,
+  // and on screen with print=1.
+  const root = document.documentElement;
+  root.classList.toggle('is-handout', options.print);
+  addEventListener('beforeprint', () => root.classList.add('is-handout'));
+  addEventListener('afterprint', () => root.classList.toggle('is-handout', options.print));
   const urlNote = document.getElementById('url-note');
   showNote(urlNote, ignoredNote(notes));
   document.documentElement.classList.toggle('is-embed', options.embed);
@@ -238,4 +245,20 @@ export async function startLesson({ labPage }) {
     : options.exercise && main.querySelector(`[data-exercise="${options.exercise}"]`);
   if (target && !options.embed) target.scrollIntoView();
   document.body.dataset.ready = 'true';
+
+  // The handout (not for an embedded task): its own lab on the text's case,
+  // the questions copied anew before each print and in each language.
+  if (options.embed) return;
+  const handout = await createHandout(main, { lang: lessonLanguage(), labPage, hidden: HIDDEN_PARTS });
+  const caseWords = main.querySelector('[data-part="case-words"]');
+  const renderHandout = () => handout.render({ ...textCase, lang: lessonLanguage() }, caseWords);
+  renderHandout();
+  handout.show(options.print);
+  addEventListener('beforeprint', () => {
+    renderHandout();
+    handout.show(true);
+  });
+  addEventListener('afterprint', () => handout.show(options.print));
+  onLessonLanguage(renderHandout);
+  document.body.dataset.handout = 'ready';
 }

@@ -7,13 +7,14 @@
 //   page=lesson    the single file's lesson mode (accel-lab.html?page=lesson)
 //   lang=CODE      the lesson's language (en, es, de), as the lab's lang=
 //   events=1       in a frame, each attempt also posted as an accel-lab:event
+//   print=1        the handout, as printing lays it out, on screen
 import { LANGUAGE_CODES } from '../../lab/state/i18n.js';
 import { quoted } from '../../lab/state/url.js';
 import { STEP_NAMES } from '../check/comparisons.js';
 import { MAX_SEED, readSeed } from '../check/practice.js';
 
 export const EXERCISE_NAMES = ['sources', '1', '2', 'practice'];
-const SWITCHES = ['embed', 'practice', 'events'];
+const SWITCHES = ['embed', 'practice', 'events', 'print'];
 const BOOLEANS = new Map([['1', true], ['true', true], ['0', false], ['false', false]]);
 // What each key takes, for the note on a value it cannot use.
 const RULES = {
@@ -23,12 +24,13 @@ const RULES = {
   embed: '0 or 1',
   practice: '0 or 1',
   events: '0 or 1',
+  print: '0 or 1',
   page: 'lesson',
   lang: `a language (${LANGUAGE_CODES.join(', ')})`,
 };
 
 export function readLessonQuery(search) {
-  const options = { embed: false, practice: false, events: false, lang: 'en' };
+  const options = { embed: false, practice: false, events: false, print: false, lang: 'en' };
   const notes = [];
   for (const [key, text] of new URLSearchParams(search)) {
     if (key === 'step' && STEP_NAMES.includes(text)) options.step = text;
