@@ -314,6 +314,53 @@ test('on a phone a control taking focus is never hidden under the sticky plot', 
   await page.close();
 });
 
+// At 390x844 the readouts are a long scroll below the sticky plot: while a
+// control changes, the strip under the plot shows the readouts it moves,
+// the same text as the readouts, and goes when the controls lose focus.
+test('on a phone, while a control changes, the strip under the sticky plot shows the readouts it moves', async () => {
+  const page = await openLab(lab, '', { viewport: VIEWPORTS.phone });
+  const strip = () => page.evaluate(() => {
+    const element = document.querySelector('[data-part="readout-strip"]');
+    const figure = document.querySelector('.figure').getBoundingClientRect();
+    const box = element.getBoundingClientRect();
+    return {
+      shown: getComputedStyle(element).display !== 'none',
+      items: Object.fromEntries([...element.querySelectorAll('[data-strip]')].map((item) => [item.dataset.strip, item.lastChild.data.trim()])),
+      inView: box.top >= 0 && box.bottom <= innerHeight && box.top >= figure.top && box.bottom <= figure.bottom,
+      figureTop: figure.top,
+    };
+  });
+  assert.equal((await strip()).shown, false);
+  await page.focus('#lab-rJ-slider');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => window.accelLab.getState().rJ === 0.21);
+  const now = await readouts(page);
+  const [lo, hi] = now.acceleration.text.replace(/^\[|\] rad\/s²$/g, '').split(', ');
+  const changing = await strip();
+  assert.deepEqual(changing, {
+    shown: true, inView: true, figureTop: 0,
+    items: { aMin: `${lo} rad/s²`, aMax: `${hi} rad/s²`, worst: now['worst-error'].text },
+  });
+  assert.deepEqual(now.acceleration.value, exactBounds({ ...defaults, rJ: 0.21 }).acceleration);
+  // The slider stays in view under the plot and its strip.
+  const slider = await page.$eval('#lab-rJ-slider', (element) => {
+    const box = element.getBoundingClientRect();
+    return { top: box.top, bottom: box.bottom, plotBottom: document.querySelector('.figure').getBoundingClientRect().bottom };
+  });
+  assert.ok(slider.top >= slider.plotBottom && slider.bottom <= 844, JSON.stringify(slider));
+  await page.screenshot({ path: `${SCREENSHOTS}phone-strip.png` });
+  assert.deepEqual(await axeViolations(page), []);
+  // The request moves the torque too; the model's position its acceleration.
+  await page.focus('#lab-aDes-slider');
+  assert.deepEqual(Object.keys((await strip()).items), ['torque', 'aMin', 'aMax', 'worst']);
+  await page.focus('#lab-sJ-slider');
+  assert.deepEqual(Object.keys((await strip()).items), ['aMin', 'aMax', 'worst', 'selected']);
+  await page.evaluate(() => document.activeElement.blur());
+  assert.equal((await strip()).shown, false);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('a slider says its value in words and units, and reaches every value from the keyboard', async () => {
   const page = await openLab(lab);
   const spoken = (key) => page.getAttribute(`#lab-${key}-slider`, 'aria-valuetext');

@@ -27,6 +27,7 @@ import { createLabMarkup } from '../views/template.js';
 import { typedPatch } from '../state/typed-numbers.js';
 import { queryFor } from '../state/url.js';
 import { createWaiting } from '../views/waiting.js';
+import { createReadoutStrip } from '../views/readout-strip.js';
 import { translator } from '../state/i18n.js';
 import { localNumbers } from '../state/decimal-comma.js';
 import { LAB_EVENTS, createLabEvents } from '../state/lab-events.js';
@@ -161,6 +162,7 @@ export async function mountLab(element, options = {}) {
   });
   const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table'), bandWords: part('data-band') });
   const announcer = createAnnouncer(part('announcer'));
+  const strip = createReadoutStrip(part('readout-strip'), root);
   const link = () => new URL(queryFor(state.get(), view), base).href;
   // The full lab on this case: the state (with what it hides and locks, in
   // its language), without the embed's choice of controls, presets and look.
@@ -227,6 +229,7 @@ export async function mountLab(element, options = {}) {
     table.render(result);
     actions?.render(result);
     announcer.render(result);
+    strip.render(result);
     translateHats(root, renderWords(current));
   }
   state.subscribe(render);

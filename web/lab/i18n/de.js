@@ -549,4 +549,9 @@ export default Object.freeze({
   'lessonMsg.practiceSolved': '{{count}} Übungen gelöst',
   'lessonMsg.practiceSolvedOne': '{{count}} Übung gelöst',
   'lessonMsg.couldNotStart': 'Die Lektion konnte nicht starten: {{message}}',
+  'strip.torque': 'τ',
+  'strip.aMin': 'a_{min}',
+  'strip.aMax': 'a_{max}',
+  'strip.worst': 'größter Fehler',
+  'strip.selected': 'ausgewähltes a',
 });

@@ -551,4 +551,9 @@ export default Object.freeze({
   'lessonMsg.practiceSolved': '{{count}} practice exercises solved',
   'lessonMsg.practiceSolvedOne': '{{count}} practice exercise solved',
   'lessonMsg.couldNotStart': 'The lesson could not start: {{message}}',
+  'strip.torque': 'τ',
+  'strip.aMin': 'a_{min}',
+  'strip.aMax': 'a_{max}',
+  'strip.worst': 'worst error',
+  'strip.selected': 'selected a',
 });

@@ -548,4 +548,9 @@ export default Object.freeze({
   'lessonMsg.practiceSolved': '{{count}} ejercicios de práctica resueltos',
   'lessonMsg.practiceSolvedOne': '{{count}} ejercicio de práctica resuelto',
   'lessonMsg.couldNotStart': 'La lección no pudo arrancar: {{message}}',
+  'strip.torque': 'τ',
+  'strip.aMin': 'a_{min}',
+  'strip.aMax': 'a_{max}',
+  'strip.worst': 'peor error',
+  'strip.selected': 'a seleccionada',
 });

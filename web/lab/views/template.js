@@ -114,6 +114,7 @@ const LAB = `
         <p id="plot-empty" class="plot-empty" data-part="plot-empty" hidden>No band: an input breaks a rule of the model (see its message).</p>
       </div>
       <p id="plot-caption" class="plot-caption" data-part="plot-caption" tabindex="-1"></p>
+      <p class="readout-strip" data-part="readout-strip" aria-hidden="true" hidden></p>
       <p id="plot-description" class="visually-hidden" data-part="plot-description"></p>
       <p class="visually-hidden" data-part="announcer" role="status"></p>
       <p class="note is-error" data-part="global-error" role="alert" hidden></p>
