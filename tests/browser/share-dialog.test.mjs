@@ -4,10 +4,12 @@
 // an embed posts with events=1, each against the lab as a student and a host
 // page of another origin meet it.
 import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
 import { createServer } from 'node:http';
+import { extname } from 'node:path';
 import { after, before, test } from 'node:test';
 import {
-  EVERY_ENGINE, SCREENSHOTS, axeViolations, chromiumOnly, contentFrame, exactBounds, fixtures, openEmbed, openLab, readouts,
+  EVERY_ENGINE, PORTABLE, SCREENSHOTS, axeViolations, chromiumOnly, contentFrame, exactBounds, fixtures, openEmbed, openLab, readouts,
   startLabWithHost, watchedPage,
 } from './harness.mjs';
 import { LANGUAGES } from '../../web/lab/state/i18n.js';
@@ -15,17 +17,34 @@ import { plainText } from '../../web/lab/views/rich-text.js';
 
 let both;
 let bare;
-// A course page of another origin that holds one snippet and no script at all.
+const SITE = new URL('../../build/site/', import.meta.url);
+const TYPES = { '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.svg': 'image/svg+xml' };
+// A course page of another origin that holds one snippet: with no script at
+// all, or with scripts allowed (a host's own, or the mount snippet's, which
+// loads the lab's bundle from a copy of the site the course page serves at
+// accel-lab/, as a host without CORS from the lab's server would).
 function startBareHost(labOrigin) {
   let body = '';
-  const server = createServer((request, response) => {
-    response.writeHead(200, { 'Content-Type': 'text/html', 'Content-Security-Policy': `default-src 'none'; style-src 'unsafe-inline'; img-src data:; frame-src ${labOrigin}` });
+  let scripts = false;
+  const server = createServer(async (request, response) => {
+    if (request.url.startsWith('/accel-lab/')) {
+      const name = request.url.slice('/accel-lab/'.length).split('?')[0];
+      const bytes = /^[\w.-]+$/.test(name) ? await readFile(new URL(name, SITE)).catch(() => null) : null;
+      response.writeHead(bytes ? 200 : 404, { 'Content-Type': TYPES[extname(name)] ?? 'application/octet-stream' });
+      response.end(bytes);
+      return;
+    }
+    const policy = scripts
+      ? `default-src 'none'; style-src 'self' 'unsafe-inline'; script-src 'self' 'unsafe-inline' 'wasm-unsafe-eval'; connect-src 'self'; img-src data: blob:; frame-src ${labOrigin}`
+      : `default-src 'none'; style-src 'unsafe-inline'; img-src data:; frame-src ${labOrigin}`;
+    response.writeHead(200, { 'Content-Type': 'text/html', 'Content-Security-Policy': policy });
     response.end(`<!doctype html><html lang="en"><head><title>Course page</title><link rel="icon" href="data:,"></head><body style="margin: 0">${body}</body></html>`);
   });
   return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve({
     url: `http://127.0.0.1:${server.address().port}/`,
-    holding(snippet) {
+    holding(snippet, { withScripts = false } = {}) {
       body = snippet;
+      scripts = withScripts;
       return this.url;
     },
     close: () => new Promise((done) => server.close(done)),
@@ -84,7 +103,7 @@ const shown = (frame) => frame.evaluate(() => ({
 // cuts the frame's core download short surfaces as that frame's exception, and
 // WebKit's driver loses its handle on the replaced frame.
 test('the dialog is a modal dialog that takes focus and gives it back; its link opens what its preview shows',
-  chromiumOnly('the preview frame is replaced on each choice while the test reads it'), async () => {
+  chromiumOnly('in Firefox the first preview of this file\'s first dialog outlasts the 15 s wait, not yet understood'), async () => {
   const page = await openLab(both.lab, '?preset=negative-acceleration&sJ=-1');
   await openDialog(page);
   assert.equal(await page.evaluate(() => document.activeElement.closest('dialog')?.matches(':modal')), true);
@@ -127,28 +146,57 @@ test('the dialog is a modal dialog that takes focus and gives it back; its link 
   await page.close();
 });
 
-test('the iframe snippet fits its content at 360, 720 and 1200 px on a host page with no script', EVERY_ENGINE, async () => {
+// The host's script of the docs (embedding.md): the frame takes the height its lab reports.
+const HOST_SCRIPT = `<script>addEventListener('message', (event) => {
+  const frame = document.querySelector('iframe');
+  const m = event.data;
+  if (event.source === frame.contentWindow && m?.type === 'accel-lab:height' && m.version === 1 && Number.isInteger(m.height)) frame.style.height = m.height + 'px';
+});</script>`;
+const frameFit = (frame) => frame.evaluate(() => ({
+  width: innerWidth,
+  overflowX: document.documentElement.scrollWidth - document.documentElement.clientWidth,
+  overflowY: document.documentElement.scrollHeight - document.documentElement.clientHeight,
+}));
+
+test('each snippet fits at 360, 720 and 1200 px on a host of another origin: the iframe with and without a host script, the mount snippet', EVERY_ENGINE, async () => {
   const page = await openLab(both.lab, '?controls=aDes,rJ,certified,actions&presets=negative-acceleration');
   await openDialog(page);
+  const own = (url) => url === 'data:,' || url.startsWith(both.lab.url) || url.startsWith(bare.url);
   for (const width of [360, 720, 1200]) {
     await choose(page, 'width', String(width));
     const snippet = await output(page, 'iframe');
     const height = Number(snippet.match(/height="(\d+)"/)[1]);
     assert.match(snippet, new RegExp(`width="${width}"`));
     assert.match(snippet, /allow="fullscreen; clipboard-write"/);
-    const host = await watchedPage(both.lab.browser, (url) => url === 'data:,' || url.startsWith(both.lab.url) || url.startsWith(bare.url),
-      { viewport: { width: width + 40, height: 1000 } });
+    const host = await watchedPage(both.lab.browser, own, { viewport: { width: width + 40, height: 1000 } });
+    // No script on the host: the snippet's own height fits.
     await host.goto(bare.holding(snippet));
-    const frame = await contentFrame(host, 'iframe');
+    let frame = await contentFrame(host, 'iframe');
     await frame.waitForSelector('body[data-ready="true"]');
-    const fit = await frame.evaluate(() => ({
-      width: innerWidth, height: innerHeight,
-      overflowX: document.documentElement.scrollWidth - innerWidth, overflowY: document.documentElement.scrollHeight - innerHeight,
-    }));
-    assert.deepEqual(fit, { width, height, overflowX: 0, overflowY: 0 }, `${width} px`);
+    assert.deepEqual({ ...(await frameFit(frame)), height: await frame.evaluate(() => innerHeight) },
+      { width, height, overflowX: 0, overflowY: 0 }, `${width} px`);
     if (width === 720 && SCREENSHOTS) await host.screenshot({ path: `${SCREENSHOTS}snippet-host-720.png`, fullPage: true });
+    // With the host's script: sized by the height message, still nothing scrolls inside.
+    await host.goto(bare.holding(`${snippet}\n${HOST_SCRIPT}`, { withScripts: true }));
+    frame = await contentFrame(host, 'iframe');
+    await frame.waitForSelector('body[data-ready="true"]');
+    await host.waitForFunction(() => document.querySelector('iframe').style.height !== '');
+    assert.deepEqual(await frameFit(frame), { width, overflowX: 0, overflowY: 0 }, `${width} px, host script`);
+    // The mount snippet, its bundle from the course page's copy of the site, at the chosen width.
+    const mount = (await output(page, 'mount')).replaceAll(new URL('./', both.lab.url).href, `${bare.url}accel-lab/`);
     assert.deepEqual(host.problems, []);
     await host.close();
+    const mountHost = await watchedPage(both.lab.browser, own, { viewport: { width, height: 1000 } });
+    await mountHost.goto(bare.holding(mount, { withScripts: true }));
+    await mountHost.waitForFunction(() => document.querySelector('#accel-lab [data-readout="acceleration"]')?.dataset.value);
+    const mounted = await mountHost.evaluate(() => {
+      const lab = document.querySelector('#accel-lab .accel-lab');
+      return { overflowX: document.documentElement.scrollWidth - document.documentElement.clientWidth,
+        overflowY: lab.scrollHeight - lab.clientHeight, controls: lab.querySelectorAll('.control').length };
+    });
+    assert.deepEqual(mounted, { overflowX: 0, overflowY: 0, controls: 2 }, `${width} px, mounted`);
+    assert.deepEqual(mountHost.problems, []);
+    await mountHost.close();
   }
   await page.close();
 });
@@ -286,7 +334,7 @@ test('the language menu switches every word at run time and keeps the state; no 
 // The lesson, as a German class opens it and switches to Spanish: with a
 // checked comparison, a wrong exercise and an unsorted sorting task, so its
 // messages are read too; the answers and the progress stay across the switch.
-test('the lesson in German, then Spanish by its menu: every word and message, lang and dir, decimal commas', async () => {
+test('the lesson in German, then Spanish by its menu: every word and message, lang and dir, decimal commas', PORTABLE, async () => {
   const page = await openLab(both.lab, 'lesson.html?lang=de', { viewport: { width: 1280, height: 900 } });
   await page.waitForSelector('body[data-ready="true"]');
   await page.evaluate(() => {

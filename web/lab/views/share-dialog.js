@@ -22,6 +22,7 @@ export const EMBED_WIDTHS = Object.freeze([320, 360, 480, 640, 720, 960, 1200]);
 const THEMES = ['light', 'dark', 'auto'];
 // The embed has settled once its height has not changed for this long.
 const SETTLE_MS = 400;
+const PREVIEW_PAUSE_MS = 300;
 
 const element = (tag, properties = {}, children = []) => {
   const node = Object.assign(document.createElement(tag), properties);
@@ -174,12 +175,18 @@ export function createShareDialog(opener, lab) {
 
     let height = null;
     let settle = null;
+    // A burst of choices (ticking several boxes) loads the preview once, when
+    // they pause; till then its height messages are the old embed's.
+    let reload = null;
+    // What the preview last measured: { link, width, height }.
+    let measuredFor = null;
     const scale = () => {
       const factor = Math.min(1, holder.clientWidth / choice.width);
       frame.style.transform = `scale(${factor})`;
       holder.style.height = `${Math.ceil((height ?? 300) * factor)}px`;
     };
     function showMeasured() {
+      measuredFor = { link: frame.getAttribute('src'), width: choice.width, height };
       dialog.dataset.measuring = 'false';
       outputs.iframe.text.value = iframeSnippet(outputs.link.text.value, { width: choice.width, height, title: t('share.embedTitle') });
       outputs.iframe.copy.disabled = false;
@@ -190,7 +197,7 @@ export function createShareDialog(opener, lab) {
     const onMessage = (event) => {
       const message = event.data;
       if (event.source !== frame.contentWindow || message?.type !== 'accel-lab:height' || message.version !== 1
-        || !Number.isInteger(message.height)) return;
+        || !Number.isInteger(message.height) || reload !== null) return;
       height = message.height;
       frame.style.height = `${height}px`;
       scale();
@@ -200,6 +207,7 @@ export function createShareDialog(opener, lab) {
     addEventListener('message', onMessage);
     stopListening = () => {
       clearTimeout(settle);
+      clearTimeout(reload);
       removeEventListener('message', onMessage);
     };
 
@@ -208,17 +216,30 @@ export function createShareDialog(opener, lab) {
       const link = embedLink();
       outputs.link.text.value = link;
       outputs.mount.text.value = mountSnippet(link, new URL('./', base));
-      // The same embed at the same width is measured already.
-      if (frame.getAttribute('src') === link && frame.style.width === `${choice.width}px` && height !== null) return;
+      // The same embed at the same width is measured already (also when a
+      // burst of choices came back to it before the preview reloaded).
+      if (measuredFor?.link === link && measuredFor.width === choice.width && frame.getAttribute('src') === link
+        && frame.style.width === `${choice.width}px`) {
+        clearTimeout(reload);
+        reload = null;
+        height = measuredFor.height;
+        showMeasured();
+        return;
+      }
       dialog.dataset.measuring = 'true';
       outputs.iframe.copy.disabled = true;
       measured.textContent = t('share.measuring');
       height = null;
-      frame.style.width = `${choice.width}px`;
-      frame.style.height = '300px';
-      // A new width alone lays the same embed out again, and it reports its new height.
-      if (frame.getAttribute('src') !== link) frame.src = link;
-      scale();
+      clearTimeout(settle);
+      clearTimeout(reload);
+      reload = setTimeout(() => {
+        reload = null;
+        frame.style.width = `${choice.width}px`;
+        frame.style.height = '300px';
+        // A new width alone lays the same embed out again, and it reports its new height.
+        if (frame.getAttribute('src') !== link) frame.src = link;
+        scale();
+      }, PREVIEW_PAUSE_MS);
     }
     dialog.addEventListener('change', update);
     root.append(dialog);
