@@ -29,7 +29,9 @@ import { createLabMarkup } from '../views/template.js';
 import { typedPatch } from '../state/typed-numbers.js';
 import { queryFor } from '../state/url.js';
 import { createWaiting } from '../views/waiting.js';
+import { createReadoutStrip } from '../views/readout-strip.js';
 import { translator } from '../state/i18n.js';
+import { localNumbers } from '../state/decimal-comma.js';
 import { LAB_EVENTS, createLabEvents } from '../state/lab-events.js';
 import { lockedChanges, studentPatch } from '../state/locks.js';
 import { createLabTools } from '../views/lab-tools.js';
@@ -170,6 +172,7 @@ export async function mountLab(element, options = {}) {
   });
   const table = createPlotTable({ toggle: part('data-toggle'), region: part('data-table'), bandWords: part('data-band') });
   const announcer = createAnnouncer(part('announcer'));
+  const strip = createReadoutStrip(part('readout-strip'), root);
   const link = () => new URL(queryFor(state.get(), view), base).href;
   // The full lab on this case: the state (with what it hides and locks, in
   // its language), without the embed's choice of controls, presets and look.
@@ -228,7 +231,7 @@ export async function mountLab(element, options = {}) {
     moreSamples.sync(current);
     pinControls.sync(current);
     waiting.render(current.hide, current.lang);
-    showNote(part('global-error'), controls.showErrors(result.errors, lastEdited).join(' '));
+    showNote(part('global-error'), localNumbers(controls.showErrors(result.errors, lastEdited, current.lang).join(' '), current.lang));
     readouts.render(result);
     beyondView.render(current, result);
     sampleReadouts.render(result);
@@ -237,6 +240,7 @@ export async function mountLab(element, options = {}) {
     table.render(result);
     actions?.render(result);
     announcer.render(result);
+    strip.render(result);
     translateHats(root, renderWords(current));
   }
   state.subscribe(render);
