@@ -1,9 +1,10 @@
 // The acceleration-bound core for Node and browsers: loads the WebAssembly
 // module and gives its functions their JS form. Every rule and message about
 // the model is the core's; read-arguments.mjs reads each call's arguments into
-// plain values first, and this file turns the binding's failures into
-// AccelInputError.
+// plain values first, heap-calls.mjs passes the parameters through the wasm
+// heap, and this file turns the binding's failures into AccelInputError.
 import createAccelCore from '../../build/wasm/accel_core.mjs';
+import { createHeapCalls } from './heap-calls.mjs';
 import { AccelInputError } from './input-error.mjs';
 import { LIMITS, createReader } from './read-arguments.mjs';
 
@@ -12,11 +13,14 @@ export { AccelInputError, LIMITS };
 const wasmFile = 'accel_core.wasm';
 const optionNames = ['wasmBinary', 'wasmUrl'];
 
-// The binding returns its result, or { inputError, keys, lessonMessage } for a broken rule.
+// The binding's { inputError, keys, lessonMessage } for a broken rule.
+function fail(failure) {
+  throw new AccelInputError(failure.inputError, failure.keys, failure.lessonMessage);
+}
+
+// The binding returns its result, or a failure.
 function unwrap(result) {
-  if (result.inputError !== undefined) {
-    throw new AccelInputError(result.inputError, result.keys, result.lessonMessage);
-  }
+  if (result.inputError !== undefined) fail(result);
   return result;
 }
 
@@ -49,34 +53,43 @@ export async function loadCore(options = {}) {
     locateFile: (path, prefix) =>
       path === wasmFile && wasmUrl !== undefined ? String(wasmUrl) : prefix + path,
   });
-  const read = createReader(module.parameterKeys());
+  const heap = createHeapCalls(module, fail);
+  const read = createReader(heap.keys);
   const withCertified = { withCertified: true };
-  // Each call reads its arguments in order, so that a broken first argument is the one named.
+  // Reads params into the parameter block, after the call's other arguments
+  // (rest(), returned), which a broken parameter keeps from being read: the
+  // first broken argument is the one named. The block is written once all
+  // are read, so that a getter calling the core again cannot overwrite it.
+  function withParameters(params, rest, options) {
+    let others;
+    heap.write((numbers) => {
+      const parameters = read.parameters(params, numbers, options);
+      others = rest();
+      return parameters;
+    });
+    return others;
+  }
   return Object.freeze({
     bounds(params) {
-      const { numbers, given, texts, certified } = read.parameters(params, withCertified);
-      return unwrap(module.bounds(numbers, given, texts, certified));
+      const certified = heap.write((numbers) => read.parameters(params, numbers, withCertified));
+      return heap.bounds(certified);
     },
     // The band over a_des at the parameters' v, or with range.over = 'v' over
     // v at their aDes (then { v, lo, hi, nominal, selected }).
     sweep(params, range) {
-      const { numbers, given, texts, certified } = read.parameters(params, withCertified);
-      const sweep = read.sweep(range);
-      const swept = sweep.over === 'v' ? module.velocitySweep : module.sweep;
-      return unwrap(swept(numbers, given, texts, certified, sweep.range, sweep.model));
+      const sweep = withParameters(params, () => read.sweep(range), withCertified);
+      if (sweep.over === 'v') return unwrap(module.velocitySweep(sweep.range, sweep.model));
+      return heap.sweep(sweep.range, sweep.model);
     },
     actual(params, model) {
-      const { numbers, given } = read.parameters(params);
-      return unwrap(module.actual(numbers, given, read.model(model)));
+      return unwrap(module.actual(withParameters(params, () => read.model(model))));
     },
     selectedModel(params, position) {
-      const { numbers, given } = read.parameters(params);
-      return unwrap(module.selectedModel(numbers, given, read.position(position)));
+      return unwrap(module.selectedModel(withParameters(params, () => read.position(position))));
     },
     trajectory(params, samples) {
-      const { numbers, given } = read.parameters(params);
-      const { v, aDes } = read.samples(samples);
-      return unwrap(module.trajectory(numbers, given, v, aDes));
+      const { v, aDes } = withParameters(params, () => read.samples(samples));
+      return unwrap(module.trajectory(v, aDes));
     },
     // Random models of the box (SplitMix64 from seed; uniform, corners or
     // normal) and, at each state (v[i], aDes[i]) under the nominal command,
@@ -84,10 +97,11 @@ export async function loadCore(options = {}) {
     // (sampledLo, sampledHi), the band (bandLo, bandHi) and the share of its
     // width they cover (coverage). The same models in Node and every browser.
     sampleModels(params, spec, states) {
-      const { numbers, given } = read.parameters(params);
-      const { numbers: countAndSeed, distribution } = read.sampleSpec(spec);
-      const { v, aDes } = read.samples(states, 'states');
-      return unwrap(module.samples(numbers, given, countAndSeed, distribution, v, aDes));
+      const [{ numbers: countAndSeed, distribution }, { v, aDes }] = withParameters(params, () => [
+        read.sampleSpec(spec),
+        read.samples(states, 'states'),
+      ]);
+      return unwrap(module.samples(countAndSeed, distribution, v, aDes));
     },
     // A certified end printed with `decimals` digits, rounded down or up.
     formatDown(value, decimals) {

@@ -4,7 +4,7 @@
 // through JS only; read by the binding, it would unwind through wasm frames,
 // skip their destructors and leave a val handle behind at every call, until
 // the module broke. So the binding gets only what this file builds: numbers,
-// Float64Arrays of its own and an array of strings.
+// Float64Arrays of its own and strings.
 //
 // The rules here are JS's: each argument an object, no unknown key, each value
 // a number (or, in certified mode, a decimal string), and sizes the core's
@@ -80,12 +80,14 @@ function checkDecimals(decimals) {
  * parameter_names(), in their order).
  */
 export function createReader(parameterKeys) {
-  const isParameter = (key) => parameterKeys.includes(key);
+  const indexOf = new Map(parameterKeys.map((key, i) => [key, i]));
+  const isParameter = (key) => indexOf.has(key);
 
-  // { numbers, given, texts, certified }: bit i of given marks parameter i as
-  // given, its value numbers[i], or texts[i] for a decimal string.
+  // { given, texts, certified }, the values written to numbers: bit i of
+  // given marks parameter i as given, its value numbers[i], or texts[i] for
+  // a decimal string (texts is null when there is none).
   // withCertified: bounds and sweep also take the switch certified.
-  function parameters(object, { withCertified = false } = {}) {
+  function parameters(object, numbers, { withCertified = false } = {}) {
     checkObject(object, 'parameters');
     checkKeys(object, 'unknown parameter', (key) => isParameter(key) || (withCertified && key === 'certified'));
     const flag = withCertified ? object.certified : undefined;
@@ -93,12 +95,12 @@ export function createReader(parameterKeys) {
       fail(`certified must be true or false, got ${typeName(flag)}`, ['certified']);
     }
     const certified = flag === true;
-    const numbers = new Float64Array(parameterKeys.length);
-    const texts = Array.from(parameterKeys, () => undefined);
+    let texts = null;
     let given = 0;
-    parameterKeys.forEach((key, i) => {
+    for (let i = 0; i < parameterKeys.length; ++i) {
+      const key = parameterKeys[i];
       const value = object[key];
-      if (value === undefined) return;
+      if (value === undefined) continue;
       given |= 1 << i;
       if (typeof value === 'number') {
         numbers[i] = value;
@@ -106,12 +108,13 @@ export function createReader(parameterKeys) {
         if (value.length > LIMITS.decimalCharacters) {
           fail(`${key} must be a decimal of at most ${LIMITS.decimalCharacters} characters, got ${value.length}`, [key]);
         }
+        texts ??= [];
         texts[i] = value;
       } else {
         fail(`${key} must be a number${certified ? ' or a decimal string' : ''}, got ${typeName(value)}`, [key]);
       }
-    });
-    return { numbers, given, texts, certified };
+    }
+    return { given, texts, certified };
   }
 
   return {

@@ -1,7 +1,6 @@
 #include "conversions.hpp"
 
 #include <string_view>
-#include <tuple>
 #include <type_traits>
 
 namespace accel::wasm {
@@ -9,13 +8,6 @@ namespace {
 
 bool is_given(const GivenParameters& parameters, std::size_t i) {
   return (parameters.given >> i & 1U) != 0;
-}
-
-constexpr std::size_t kParameters =
-    std::tuple_size_v<std::remove_cvref_t<decltype(parameter_names())>>;
-
-std::array<double, kParameters> numbers_of(const GivenParameters& parameters) {
-  return doubles_of<kParameters>(parameters.numbers);
 }
 
 val pair(Interval range) {
@@ -106,28 +98,26 @@ val key_array(const std::vector<std::string>& keys) {
 }  // namespace
 
 ParameterSet parameter_set(const GivenParameters& parameters) {
-  const auto numbers = numbers_of(parameters);
   ParameterSet set;
-  for (std::size_t i = 0; i < numbers.size(); ++i) {
-    if (is_given(parameters, i)) set.*parameter_names()[i].field = numbers[i];
+  for (std::size_t i = 0; i < kKeys; ++i) {
+    if (is_given(parameters, i)) set.*parameter_names()[i].field = parameters.numbers[i];
   }
   return set;
 }
 
 Result<IntervalParameterSet> interval_parameter_set(const GivenParameters& parameters,
                                                     Request request) {
-  const auto numbers = numbers_of(parameters);
   IntervalParameterSet set;
   IntervalParameterSet left_out;
-  for (std::size_t i = 0; i < numbers.size(); ++i) {
+  for (std::size_t i = 0; i < kKeys; ++i) {
     if (!is_given(parameters, i)) continue;
     const std::string_view key = parameter_names()[i].key;
     const bool varied = request == Request::varied && (key == "aDes" || key == "torque");
     IntervalParameterSet& into = varied ? left_out : set;
-    if (const val text = parameters.texts[i]; text.isString()) {
-      if (auto broken = into.set_decimal(key, text.as<std::string>())) return *broken;
+    if (const auto text = parameters.texts[i]) {
+      if (auto broken = into.set_decimal(key, *text)) return *broken;
     } else {
-      into.set(key, numbers[i]);
+      into.set(key, parameters.numbers[i]);
     }
   }
   return set;

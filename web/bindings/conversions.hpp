@@ -1,9 +1,9 @@
-// The binding's conversions: the plain values web/api/read-arguments.mjs makes
-// of a caller's arguments into the core's types, and the core's results and
-// input errors into JS values.
+// The binding's conversions: the parameter block (heap_blocks.hpp) into the
+// core's types, the plain values web/api/read-arguments.mjs makes of a
+// caller's other arguments (numbers, Float64Arrays) into the core's types, and
+// the core's results and input errors into JS values.
 //
-// Only plain values cross: numbers, Float64Arrays and an array of strings the
-// JS side built itself, never a caller's object. Reading those runs no JS
+// Only plain values cross, never a caller's object. Reading those runs no JS
 // code (no getter, no Proxy trap), so nothing can throw in here, and a JS
 // exception never unwinds through these frames, which would skip their
 // destructors and leave the val handles they hold behind.
@@ -22,19 +22,11 @@
 #include "accel/parameters.hpp"
 #include "accel/result.hpp"
 #include "accel/trajectory.hpp"
+#include "heap_blocks.hpp"
 
 namespace accel::wasm {
 
 using emscripten::val;
-
-// The parameters as read in JS: bit i of given says whether the parameter
-// parameter_names()[i] was given; it is then numbers[i] (a Float64Array), or
-// in certified mode the decimal texts[i] where that is a string.
-struct GivenParameters {
-  const val& numbers;
-  unsigned given;
-  const val& texts;
-};
 
 ParameterSet parameter_set(const GivenParameters& parameters);
 

@@ -1,13 +1,17 @@
 // The functions the WebAssembly module exports. web/api/index.mjs calls them
-// with what web/api/read-arguments.mjs read from the caller's arguments
-// (numbers, Float64Arrays, decimal strings), and conversions.hpp turns those
-// into the core's types and the core's answers into JS values. Every rule and
-// message about the model is the core's.
+// with what web/api/read-arguments.mjs read from the caller's arguments: the
+// parameters in the parameter block (heap_blocks.hpp), the rest as numbers or
+// Float64Arrays. bounds and sweep, the calls the page makes at every redraw,
+// are plain exports with primitive arguments that write the result block;
+// the others build their result objects with Embind. Every rule and message
+// about the model is the core's.
 //
-// Nothing here throws: a failure comes back as a value (conversions.hpp's
-// failure()), which the JS side turns into an AccelInputError. A C++
-// exception would reach JS as a bare number.
+// Nothing here throws: a failure comes back as a value (0 from an export,
+// with lastFailure() to read it; conversions.hpp's failure() object from the
+// others), which the JS side turns into an AccelInputError. A C++ exception
+// would reach JS as a bare number.
 #include <emscripten/bind.h>
+#include <emscripten/emscripten.h>
 #include <malloc.h>
 
 #include <cmath>
@@ -21,28 +25,90 @@
 namespace accel::wasm {
 namespace {
 
-// The core's keys, in the order of the parameters' numbers and texts.
-val parameter_keys() {
-  val keys = val::array();
-  for (std::size_t i = 0; i < parameter_names().size(); ++i) {
-    keys.set(i, std::string(parameter_names()[i].key));
+// Writes doubles into the result block, in the order web/api/heap-calls.mjs reads them.
+class ResultWriter {
+ public:
+  void put(double value) { block_[at_++] = value; }
+  void put(Interval range) {
+    put(range.lo);
+    put(range.hi);
   }
-  return keys;
+  void put(End end) { put(end == End::min ? 0.0 : 1.0); }
+  void put(bool flag) { put(flag ? 1.0 : 0.0); }
+  void put(const std::optional<double>& value) {
+    put(value.has_value());
+    put(value.value_or(0));
+  }
+  template <typename Box>
+  void put_box(const Box& box) {
+    put(box.inertia);
+    put(box.damping);
+    put(box.disturbance);
+  }
+  void put(const EnclosedEnds& ends) {
+    put(ends.min);
+    put(ends.max);
+  }
+
+ private:
+  std::array<double, kResultSlots>& block_ = result_block();
+  std::size_t at_ = 0;
+};
+
+// torque, numerator, acceleration, (has, value) of the worst error, the four
+// candidates (numerator end, inertia end, acceleration, attainsMin,
+// attainsMax), the box, errorBound (numerator, acceleration, worst error).
+void write_bounds(const AccelerationBounds& bounds, const ModelFamily& family) {
+  ResultWriter out;
+  out.put(bounds.torque);
+  out.put(bounds.numerator);
+  out.put(bounds.acceleration);
+  out.put(bounds.worst_error);
+  for (const auto& c : bounds.candidates) {
+    out.put(c.numerator);
+    out.put(c.inertia);
+    out.put(c.acceleration);
+    out.put(c.attains_min);
+    out.put(c.attains_max);
+  }
+  out.put_box(family);
+  const Accuracy& accuracy = bounds.accuracy;
+  out.put(Interval{accuracy.numerator.at_min, accuracy.numerator.at_max});
+  out.put(Interval{accuracy.acceleration.at_min, accuracy.acceleration.at_max});
+  out.put(accuracy.worst_error);
 }
 
-val bounds(const val& numbers, unsigned given, const val& texts, bool certified) {
-  const GivenParameters parameters{numbers, given, texts};
-  if (certified) {
-    const auto set = interval_parameter_set(parameters, Request::given);
-    if (!set.ok()) return failure(set);
-    const auto result = certified_bounds(set.value());
-    return result.ok() ? bounds_object(result.value()) : failure(result);
+// As write_bounds with each value an interval, then tightest, the box and the
+// ends (numerator, acceleration, inertia, damping, disturbance, and
+// (has, lo, hi) of the worst error's enclosure).
+void write_bounds(const CertifiedBounds& bounds) {
+  ResultWriter out;
+  out.put(bounds.torque);
+  out.put(bounds.numerator);
+  out.put(bounds.acceleration);
+  out.put(bounds.worst_error);
+  for (const auto& c : bounds.candidates) {
+    out.put(c.numerator);
+    out.put(c.inertia);
+    out.put(c.acceleration);
+    out.put(c.attains_min);
+    out.put(c.attains_max);
   }
-  const auto resolved = resolve_case(parameter_set(parameters));
-  if (!resolved.ok()) return failure(resolved);
-  const auto& [family, command] = resolved.value();
-  const auto result = acceleration_bounds(family, command);
-  return result.ok() ? bounds_object(result.value(), family) : failure(result);
+  out.put(bounds.tightest);
+  out.put_box(bounds.box);
+  out.put(bounds.numerator_ends);
+  out.put(bounds.acceleration_ends);
+  out.put(bounds.box.inertia_ends);
+  out.put(bounds.box.damping_ends);
+  out.put(bounds.box.disturbance_ends);
+  out.put(bounds.worst_error_enclosure.has_value());
+  out.put(bounds.worst_error_enclosure.value_or(Interval{0, 0}));
+}
+
+// The last sweep's band: its arrays stay where the result block points until accel_release_band.
+std::optional<Result<Band>>& last_band() {
+  static std::optional<Result<Band>> band;
+  return band;
 }
 
 // The sweep varies the request itself, so aDes and torque are ignored (once
@@ -63,25 +129,9 @@ Result<Band> band_of(const GivenParameters& parameters, bool certified, const Sw
   return sweep_band(resolved.value().family, resolved.value().command.velocity, range, selected);
 }
 
-// range: [from, to, points]; model: [j, b, d], or undefined for no selected model.
-val sweep(const val& numbers, unsigned given, const val& texts, bool certified, const val& range,
-          const val& model) {
-  const auto [from, to, points] = doubles_of<3>(range);
-  const auto count = sweep_points(points);
-  if (!count.ok()) return failure(count);
-  std::optional<JointModel> selected;
-  if (!model.isUndefined()) {
-    const auto [j, b, d] = doubles_of<3>(model);
-    selected = JointModel{j, b, d};
-  }
-  const auto band =
-      band_of({numbers, given, texts}, certified, {from, to, count.value()}, selected);
-  return band.ok() ? band_object(band.value(), selected.has_value()) : failure(band);
-}
-
 // model: [j, b, d].
-val actual(const val& numbers, unsigned given, const val& model) {
-  const auto resolved = resolve_case(parameter_set({numbers, given, val::undefined()}));
+val actual(const val& model) {
+  const auto resolved = resolve_case(parameter_set(given_parameters()));
   if (!resolved.ok()) return failure(resolved);
   const auto [j, b, d] = doubles_of<3>(model);
   const auto response =
@@ -90,8 +140,8 @@ val actual(const val& numbers, unsigned given, const val& model) {
 }
 
 // position: [sJ, sB, sD].
-val selected_model(const val& numbers, unsigned given, const val& position) {
-  const auto family = resolve_family(parameter_set({numbers, given, val::undefined()}));
+val selected_model(const val& position) {
+  const auto family = resolve_family(parameter_set(given_parameters()));
   if (!family.ok()) return failure(family);
   const auto [s_j, s_b, s_d] = doubles_of<3>(position);
   const auto model = model_at(family.value(), {s_j, s_b, s_d});
@@ -99,8 +149,8 @@ val selected_model(const val& numbers, unsigned given, const val& position) {
 }
 
 // The samples give v and aDes, so those of the parameters are ignored, as in sweep.
-val trajectory(const val& numbers, unsigned given, const val& v, const val& a_des) {
-  const auto family = resolve_family(parameter_set({numbers, given, val::undefined()}));
+val trajectory(const val& v, const val& a_des) {
+  const auto family = resolve_family(parameter_set(given_parameters()));
   if (!family.ok()) return failure(family);
   const auto bounds = trajectory_bounds(family.value(), doubles_of(v), doubles_of(a_des));
   return bounds.ok() ? trajectory_object(bounds.value()) : failure(bounds);
@@ -139,11 +189,61 @@ double malloc_in_use() { return mallinfo().uordblks; }
 }  // namespace
 }  // namespace accel::wasm
 
+// The bounds of the parameter block's case, plain or certified, into the
+// result block (write_bounds); 0 for a broken rule (lastFailure()).
+extern "C" EMSCRIPTEN_KEEPALIVE int accel_bounds() {
+  using namespace accel;
+  using namespace accel::wasm;
+  const GivenParameters parameters = given_parameters();
+  if (certified_requested()) {
+    const auto set = interval_parameter_set(parameters, Request::given);
+    if (!set.ok()) return failed(set);
+    const auto result = certified_bounds(set.value());
+    if (!result.ok()) return failed(result);
+    write_bounds(result.value());
+    return 1;
+  }
+  const auto resolved = resolve_case(parameter_set(parameters));
+  if (!resolved.ok()) return failed(resolved);
+  const auto& [family, command] = resolved.value();
+  const auto result = acceleration_bounds(family, command);
+  if (!result.ok()) return failed(result);
+  write_bounds(result.value(), family);
+  return 1;
+}
+
+// The band over a_des at the parameter block's v; with_model != 0 adds the
+// line of the model (j, b, d). The result block then holds the band's length
+// and the byte offsets of its arrays aDes, lo, hi, nominal and selected,
+// valid until accel_release_band; 0 for a broken rule (lastFailure()).
+extern "C" EMSCRIPTEN_KEEPALIVE int accel_sweep(double from, double to, double points,
+                                                int with_model, double j, double b, double d) {
+  using namespace accel;
+  using namespace accel::wasm;
+  const auto count = sweep_points(points);
+  if (!count.ok()) return failed(count);
+  std::optional<JointModel> selected;
+  if (with_model != 0) selected = JointModel{j, b, d};
+  auto& kept = last_band();
+  kept = band_of(given_parameters(), certified_requested(), {from, to, count.value()}, selected);
+  if (!kept->ok()) return failed(*kept);
+  const Band& band = kept->value();
+  auto& block = result_block();
+  block[0] = static_cast<double>(band.a_des.size());
+  block[1] = heap_offset(band.a_des.data());
+  block[2] = heap_offset(band.a_min.data());
+  block[3] = heap_offset(band.a_max.data());
+  block[4] = heap_offset(band.nominal.data());
+  block[5] = heap_offset(band.selected.data());
+  return 1;
+}
+
+// Frees the last sweep's band once JS has copied it, so that memory between
+// calls holds none (a sweep of 10^7 points holds 0.4 GB).
+extern "C" EMSCRIPTEN_KEEPALIVE void accel_release_band() { accel::wasm::last_band().reset(); }
+
 EMSCRIPTEN_BINDINGS(accel_core) {
   using namespace accel::wasm;
-  emscripten::function("parameterKeys", &parameter_keys);
-  emscripten::function("bounds", &bounds);
-  emscripten::function("sweep", &sweep);
   emscripten::function("actual", &actual);
   emscripten::function("selectedModel", &selected_model);
   emscripten::function("trajectory", &trajectory);

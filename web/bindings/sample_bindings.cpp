@@ -19,9 +19,8 @@ val intervals_out(const std::vector<Interval>& ranges, double Interval::*end) {
 }
 
 // spec: [count, seed]; v and a_des: the states, Float64Arrays of one length.
-val samples(const val& numbers, unsigned given, const val& spec, const std::string& distribution,
-            const val& v, const val& a_des) {
-  const auto family = resolve_family(parameter_set({numbers, given, val::undefined()}));
+val samples(const val& spec, const std::string& distribution, const val& v, const val& a_des) {
+  const auto family = resolve_family(parameter_set(given_parameters()));
   if (!family.ok()) return failure(family);
   const auto [count, seed] = doubles_of<2>(spec);
   const auto checked = sample_spec(count, seed, distribution);

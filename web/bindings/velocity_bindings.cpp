@@ -24,9 +24,8 @@ Result<VelocityBand> velocity_band_of(const GivenParameters& parameters, bool ce
                              selected);
 }
 
-// range: [from, to, points] in v; model: [j, b, d], or undefined.
-val velocity_sweep(const val& numbers, unsigned given, const val& texts, bool certified,
-                   const val& range, const val& model) {
+// The parameter block's case; range: [from, to, points] in v; model: [j, b, d], or undefined.
+val velocity_sweep(const val& range, const val& model) {
   const auto [from, to, points] = doubles_of<3>(range);
   const auto count = sweep_points(points);
   if (!count.ok()) return failure(count);
@@ -35,8 +34,8 @@ val velocity_sweep(const val& numbers, unsigned given, const val& texts, bool ce
     const auto [j, b, d] = doubles_of<3>(model);
     selected = JointModel{j, b, d};
   }
-  const auto band =
-      velocity_band_of({numbers, given, texts}, certified, {from, to, count.value()}, selected);
+  const auto band = velocity_band_of(given_parameters(), certified_requested(),
+                                     {from, to, count.value()}, selected);
   if (!band.ok()) return failure(band);
   val out = val::object();
   out.set("v", copy_out(band.value().v));
