@@ -217,13 +217,13 @@ double zero_crossing(const ModelFamily& family, double w, double velocity, doubl
 }
 
 // The evenly spaced requests (request_grid.hpp) and the kinks between them,
-// in order. The grid is sorted already, so each kink goes in at its place
-// instead of sorting the whole. N_min and N_max are Jhat a + (W v + d), zero
-// at a = -(W v + d)/Jhat.
-std::vector<double> band_requests(const ModelFamily& family, double velocity,
-                                  const SweepRange& range) {
-  std::vector<double> a_des = request_grid(range.from, range.to, range.points);
-  a_des.reserve(range.points + 2);
+// in order, written to out (room for range.points + 2): their count. The grid
+// is sorted already, so each kink goes in at its place instead of sorting the
+// whole. N_min and N_max are Jhat a + (W v + d), zero at a = -(W v + d)/Jhat.
+std::size_t band_requests_into(const ModelFamily& family, double velocity, const SweepRange& range,
+                               double* out) {
+  request_grid_into(range.from, range.to, range.points, out);
+  double* end = out + range.points;
   const Interval w = family.damping_mismatch;
   const Interval d = family.disturbance;
   // N_min takes W's end that makes W v least, N_max the other.
@@ -233,12 +233,21 @@ std::vector<double> band_requests(const ModelFamily& family, double velocity,
   for (const double kink : {zero_crossing(family, w_min, velocity, d.lo),
                             zero_crossing(family, w_max, velocity, d.hi)}) {
     if (!(kink > range.from && kink < range.to)) continue;
-    const auto at = std::lower_bound(a_des.begin(), a_des.end(), kink);
+    double* at = std::lower_bound(out, end, kink);
     const bool on_grid = *at - kink <= slack || kink - *(at - 1) <= slack;
-    if (!on_grid) a_des.insert(at, kink);
+    if (on_grid) continue;
+    std::copy_backward(at, end, end + 1);
+    *at = kink;
+    ++end;
   }
   // Neighbouring requests may round to the same double.
-  a_des.erase(std::unique(a_des.begin(), a_des.end()), a_des.end());
+  return static_cast<std::size_t>(std::unique(out, end) - out);
+}
+
+std::vector<double> band_requests(const ModelFamily& family, double velocity,
+                                  const SweepRange& range) {
+  std::vector<double> a_des(static_cast<std::size_t>(range.points) + 2);
+  a_des.resize(band_requests_into(family, velocity, range, a_des.data()));
   return a_des;
 }
 
@@ -529,9 +538,11 @@ Result<JointModel> model_at(const ModelFamily& family, const BoxPosition& positi
                     at_position(family.disturbance, position.disturbance)};
 }
 
-std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
-                                     const SweepRange& range,
-                                     const std::optional<JointModel>& selected, Band& band) {
+namespace {
+
+// The checks of v, the range and the selected model that every band makes first.
+std::optional<InputError> check_band(double velocity, const SweepRange& range,
+                                     const std::optional<JointModel>& selected) {
   const auto from = [&] { return messages::value("sweep from", "from", range.from); };
   const auto to = [&] { return messages::value("sweep to", "to", range.to); };
   if (!finite(velocity)) return not_finite(messages::value("v", "v", velocity), velocity);
@@ -542,26 +553,25 @@ std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
     return beyond(combined("", {{Join::first, to()}, {Join::minus, from()}}));
   }
   if (auto broken = check_points(range.points)) return broken;
-  if (selected) {
-    if (auto broken_model = check_model(*selected)) return broken_model;
-  }
-
-  band.a_des = band_requests(family, velocity, range);
-  band.nominal = band.a_des;
-  return selected ? selected_line(family, velocity, *selected, band) : std::nullopt;
+  if (selected) return check_model(*selected);
+  return std::nullopt;
 }
 
-std::optional<InputError> selected_line(const ModelFamily& family, double velocity,
-                                        const JointModel& model, Band& band) {
-  const std::vector<double>& a_des = band.a_des;
+// The selected model's line over a_des[0..n) into out; each value is checked
+// in the loop that computes it, without a branch, so the loop still vectorizes.
+std::optional<InputError> selected_line_into(const ModelFamily& family, double velocity,
+                                             const JointModel& model,
+                                             const double* __restrict a_des, std::size_t n,
+                                             double* __restrict out) {
   const ModelFamily f = family;
-  band.selected.resize(a_des.size());
-  for (std::size_t i = 0; i < a_des.size(); ++i) {
-    band.selected[i] = model_acceleration(f, model, velocity, a_des[i]);
+  bool broken = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = model_acceleration(f, model, velocity, a_des[i]);
+    broken |= !finite(out[i]);
   }
-  // Checked after the loop, which keeps it free of branches.
-  for (std::size_t i = 0; i < a_des.size(); ++i) {
-    if (finite(band.selected[i])) continue;
+  if (!broken) return std::nullopt;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (finite(out[i])) continue;
     return at_band_request(a_des[i], {"the selected model's acceleration is beyond the largest "
                                       "number this lab can hold (about 1.8e308)",
                                       {}});
@@ -569,36 +579,79 @@ std::optional<InputError> selected_line(const ModelFamily& family, double veloci
   return std::nullopt;
 }
 
-Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
-                        const std::optional<JointModel>& selected) {
-  Band band;
-  if (auto broken = band_lines(family, velocity, range, std::nullopt, band)) return *broken;
-  if (selected) {
-    if (auto broken_model = check_model(*selected)) return *broken_model;
-  }
-  const std::vector<double>& a_des = band.a_des;
-  const std::size_t n = a_des.size();
-  band.a_min.resize(n);
-  band.a_max.resize(n);
+// sweep_band_into after check_band.
+Result<std::size_t> checked_band_into(const ModelFamily& family, double velocity,
+                                      const SweepRange& range,
+                                      const std::optional<JointModel>& selected, double* out) {
+  const std::size_t n = band_requests_into(family, velocity, range, out);
+  const double* __restrict a_des = out;
+  double* __restrict a_min = out + n;
+  double* __restrict a_max = out + 2 * n;
   // A copy the output stores cannot alias, so the loop need not reload it.
   const ModelFamily f = family;
   const Interval terms = nominal_error_terms(f, velocity);
+  bool broken = false;
   for (std::size_t i = 0; i < n; ++i) {
     const Interval a = acceleration_range(f, numerator_range(f.j_hat * a_des[i], terms));
-    band.a_min[i] = a.lo;
-    band.a_max[i] = a.hi;
+    a_min[i] = a.lo;
+    a_max[i] = a.hi;
+    broken |= !(finite(a.lo) && finite(a.hi));
   }
-  // Checked after the loop, which keeps it free of branches.
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!finite(band.a_min[i]) || !finite(band.a_max[i])) {
-      return band_error(family, velocity, a_des[i]);
+  if (broken) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!finite(a_min[i]) || !finite(a_max[i])) return band_error(family, velocity, a_des[i]);
     }
   }
   // The band's own rules first: where both break, the cause is in the box or
   // the command (Jhat*a_des beyond the doubles), not in the selected model.
   if (selected) {
-    if (auto broken = selected_line(family, velocity, *selected, band)) return *broken;
+    if (auto bad = selected_line_into(family, velocity, *selected, a_des, n, out + 3 * n)) {
+      return *bad;
+    }
   }
+  return n;
+}
+
+}  // namespace
+
+std::optional<InputError> band_lines(const ModelFamily& family, double velocity,
+                                     const SweepRange& range,
+                                     const std::optional<JointModel>& selected, Band& band) {
+  if (auto broken = check_band(velocity, range, selected)) return broken;
+  band.a_des = band_requests(family, velocity, range);
+  band.nominal = band.a_des;
+  return selected ? selected_line(family, velocity, *selected, band) : std::nullopt;
+}
+
+std::optional<InputError> selected_line(const ModelFamily& family, double velocity,
+                                        const JointModel& model, Band& band) {
+  band.selected.resize(band.a_des.size());
+  return selected_line_into(family, velocity, model, band.a_des.data(), band.a_des.size(),
+                            band.selected.data());
+}
+
+std::size_t band_room(const SweepRange& range, bool with_selected) {
+  return (static_cast<std::size_t>(range.points) + 2) * (with_selected ? 4 : 3);
+}
+
+Result<std::size_t> sweep_band_into(const ModelFamily& family, double velocity,
+                                    const SweepRange& range,
+                                    const std::optional<JointModel>& selected, double* out) {
+  if (auto broken = check_band(velocity, range, selected)) return *broken;
+  return checked_band_into(family, velocity, range, selected, out);
+}
+
+Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
+                        const std::optional<JointModel>& selected) {
+  if (auto broken = check_band(velocity, range, selected)) return *broken;
+  std::vector<double> out(band_room(range, selected.has_value()));
+  const auto count = checked_band_into(family, velocity, range, selected, out.data());
+  if (!count.ok()) return count.input_error();
+  const auto n = static_cast<std::ptrdiff_t>(count.value());
+  const auto line = [&](std::ptrdiff_t k) {
+    return std::vector<double>(out.begin() + k * n, out.begin() + (k + 1) * n);
+  };
+  Band band{line(0), line(1), line(2), line(0), selected ? line(3) : std::vector<double>{}};
   return band;
 }
 

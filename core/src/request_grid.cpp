@@ -92,20 +92,24 @@ std::optional<Fraction> exact_endpoints(double from, double to, std::int64_t ste
 
 }  // namespace
 
-std::vector<double> request_grid(double from, double to, int points) {
-  std::vector<double> grid(points);
+void request_grid_into(double from, double to, int points, double* grid) {
   const std::int64_t steps = points - 1;
   if (const auto exact = exact_endpoints(from, to, steps)) {
     const auto divisor = static_cast<double>(exact->scale * steps);
     for (std::int64_t i = 0; i < points; ++i) {
       grid[i] = static_cast<double>(exact->from * (steps - i) + exact->to * i) / divisor;
     }
-    return grid;
+    return;
   }
   const double step = (to - from) / static_cast<double>(steps);
   // A step rounded up (as among subnormals) must not carry a point past the end.
   for (std::int64_t i = 0; i < steps; ++i) grid[i] = std::min(from + step * i, to);
-  grid.back() = to;
+  grid[steps] = to;
+}
+
+std::vector<double> request_grid(double from, double to, int points) {
+  std::vector<double> grid(points);
+  request_grid_into(from, to, points, grid.data());
   return grid;
 }
 

@@ -18,5 +18,7 @@ namespace accel {
 // points >= 2 requests from `from` to `to` (from < to, both finite, to - from
 // finite), non-decreasing, the first exactly from and the last exactly to.
 std::vector<double> request_grid(double from, double to, int points);
+// The same requests written to grid[0] to grid[points - 1].
+void request_grid_into(double from, double to, int points, double* grid);
 
 }  // namespace accel

@@ -5,6 +5,7 @@
 // read from the result block into the JS API's objects and fresh arrays. No
 // view into the heap leaves this file.
 const textEncoder = new TextEncoder();
+const { set: typedArraySet, subarray: typedArraySubarray } = Object.getPrototypeOf(Float64Array.prototype);
 
 // The result block, read in the order web/bindings/core_bindings.cpp writes it.
 class ResultReader {
@@ -124,31 +125,41 @@ export function createHeapCalls(module, fail) {
     return mask;
   }
 
-  // Reads the parameters and writes the parameter block; returns whether certified.
-  function write(read) {
+  // read(numbers), with numbers of its own when nested in another read.
+  function readInto(read) {
     const numbers = reading++ === 0 ? shared : new Float64Array(keyCount);
-    let parameters;
     try {
-      parameters = read(numbers);
+      return [numbers, read(numbers)];
     } finally {
       --reading;
     }
+  }
+
+  // Reads the parameters and writes the parameter block; returns whether certified.
+  function write(read) {
+    const [numbers, parameters] = readInto(read);
     const { given, texts, certified } = parameters;
     const textMask = texts === null ? 0 : writeTexts(numbers, texts);
-    // Taken after the text block, which may have grown the memory.
+    writeBlock(numbers, given, textMask, certified, 0);
+    return certified;
+  }
+
+  // Taken after the text and input blocks, which may have grown the memory.
+  function writeBlock(numbers, given, textMask, certified, columns) {
     const heap = module.HEAPF64;
     heap.set(numbers, parameterSlot);
     heap[parameterSlot + layout.givenSlot] = given;
     heap[parameterSlot + layout.textsSlot] = textMask;
     heap[parameterSlot + layout.certifiedSlot] = certified ? 1 : 0;
-    return certified;
+    heap[parameterSlot + layout.columnsSlot] = columns;
   }
 
+  // A failing call may have left its blocks allocated.
   const check = (ok) => {
-    if (ok === 0) fail(module.lastFailure());
+    if (ok !== 0) return;
+    module._accel_release_blocks();
+    fail(module.lastFailure());
   };
-  // A short view sliced: slicing the whole heap's array measured several times slower.
-  const copyOf = (heap, offset, count) => new Float64Array(heap.buffer, offset, count).slice();
 
   return {
     keys: layout.keys,
@@ -159,24 +170,68 @@ export function createHeapCalls(module, fail) {
       const reader = new ResultReader(module.HEAPF64, resultSlot);
       return certified ? certifiedBounds(reader) : plainBounds(reader);
     },
+    // The plain bounds of many cases; read(numbers) as write()'s, returning
+    // read-arguments.mjs's cases() and into: fresh arrays sharing one buffer,
+    // or the caller's into ({ torque, lo, hi, worstError }, count values written).
+    boundsMany(read) {
+      const [numbers, { given, columns, count, arrays, into }] = readInto(read);
+      let at = module._accel_input_block(arrays.filter(Boolean).length * count);
+      arrays.forEach((column, i) => {
+        numbers[i] = at;
+        module.HEAPF64.set(column, at / 8);
+        at += 8 * count;
+      });
+      writeBlock(numbers, given, 0, false, columns);
+      check(module._accel_bounds_many(count));
+      const results = new Float64Array(module.HEAPF64.buffer, module._accel_output_offset(), 4 * count);
+      const names = ['torque', 'lo', 'hi', 'worstError'];
+      const out = {};
+      if (into === undefined) {
+        const all = results.slice();
+        names.forEach((name, k) => {
+          out[name] = all.subarray(k * count, (k + 1) * count);
+        });
+      } else {
+        names.forEach((name, k) => {
+          typedArraySet.call(into[name], results.subarray(k * count, (k + 1) * count));
+          out[name] = typedArraySubarray.call(into[name], 0, count);
+        });
+      }
+      module._accel_release_blocks();
+      return out;
+    },
     // The band over a_des of the case write() wrote; range: [from, to,
-    // points]; model: [j, b, d] or undefined.
-    sweep(range, model) {
+    // points]; model: [j, b, d] or undefined. Fresh arrays, sharing one
+    // buffer, or with into ({ aDes, lo, hi, selected }, read-arguments.mjs's
+    // into()) the first n values of the caller's arrays, n the band's length.
+    sweep(range, model, into) {
       const withModel = model !== undefined;
       check(
         module._accel_sweep(range[0], range[1], range[2], withModel ? 1 : 0,
           withModel ? model[0] : 0, withModel ? model[1] : 0, withModel ? model[2] : 0),
       );
       const heap = module.HEAPF64;
-      const count = heap[resultSlot];
-      const out = {
-        aDes: copyOf(heap, heap[resultSlot + 1], count),
-        lo: copyOf(heap, heap[resultSlot + 2], count),
-        hi: copyOf(heap, heap[resultSlot + 3], count),
-        nominal: copyOf(heap, heap[resultSlot + 4], count),
-      };
-      if (withModel) out.selected = copyOf(heap, heap[resultSlot + 5], count);
-      module._accel_release_band();
+      const n = heap[resultSlot];
+      const lines = withModel ? 4 : 3;
+      const band = new Float64Array(heap.buffer, heap[resultSlot + 1], lines * n);
+      let out;
+      if (into === undefined) {
+        // One allocation for every line: the nominal line, a_des itself, is copied within it.
+        const all = new Float64Array((lines + 1) * n);
+        all.set(band);
+        all.copyWithin(lines * n, 0, n);
+        out = { aDes: all.subarray(0, n), lo: all.subarray(n, 2 * n), hi: all.subarray(2 * n, 3 * n), nominal: all.subarray(lines * n) };
+        if (withModel) out.selected = all.subarray(3 * n, 4 * n);
+      } else {
+        // The intrinsics, which a subclass of the caller's cannot replace with code of its own.
+        const line = (target, k) => {
+          typedArraySet.call(target, band.subarray(k * n, (k + 1) * n));
+          return typedArraySubarray.call(target, 0, n);
+        };
+        out = { aDes: line(into.aDes, 0), lo: line(into.lo, 1), hi: line(into.hi, 2) };
+        if (withModel) out.selected = line(into.selected, 3);
+      }
+      module._accel_release_blocks();
       return out;
     },
   };

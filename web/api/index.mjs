@@ -75,11 +75,28 @@ export async function loadCore(options = {}) {
       return heap.bounds(certified);
     },
     // The band over a_des at the parameters' v, or with range.over = 'v' over
-    // v at their aDes (then { v, lo, hi, nominal, selected }).
-    sweep(params, range) {
-      const sweep = withParameters(params, () => read.sweep(range), withCertified);
+    // v at their aDes (then { v, lo, hi, nominal, selected }). options.into:
+    // arrays the caller reuses, which a band over a_des is written to
+    // (read-arguments.mjs, into).
+    sweep(params, range, options) {
+      const [sweep, into] = withParameters(params, () => {
+        const swept = read.sweep(range);
+        return [swept, read.into(options, swept)];
+      }, withCertified);
       if (sweep.over === 'v') return unwrap(module.velocitySweep(sweep.range, sweep.model));
-      return heap.sweep(sweep.range, sweep.model);
+      return heap.sweep(sweep.range, sweep.model, into);
+    },
+    // The plain bounds of many cases in one call: { torque, lo, hi,
+    // worstError }, Float64Arrays of one value a case (worstError NaN for a
+    // case given by its torque), case i bit for bit bounds() of its values.
+    // cases: an object of numbers (every case) and Float64Arrays (one value a
+    // case), or an array of parameter objects. options.into: arrays the
+    // caller reuses, written instead.
+    boundsMany(cases, options) {
+      return heap.boundsMany((numbers) => {
+        const given = read.cases(cases, numbers);
+        return { ...given, into: read.manyInto(options, given.count) };
+      });
     },
     actual(params, model) {
       return unwrap(module.actual(withParameters(params, () => read.model(model))));

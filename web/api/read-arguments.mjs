@@ -75,6 +75,30 @@ function checkDecimals(decimals) {
   if (typeof decimals !== 'number') fail(`decimals must be an integer from 0 to 30, got ${typeName(decimals)}`, ['decimals']);
 }
 
+// options.into of a call: the arrays under names, each a Float64Array of at
+// least room values (room spelt as roomName in the message), in an object of
+// their own; undefined without into.
+function intoArrays(options, call, names, room, roomName) {
+  if (options === undefined) return undefined;
+  checkObject(options, `${call} options`);
+  checkKeys(options, `unknown ${call} option`, (key) => key === 'into');
+  const { into } = options;
+  if (into === undefined) return undefined;
+  checkObject(into, 'into');
+  checkKeys(into, 'unknown into key', (key) => names.includes(key));
+  const arrays = {};
+  for (const name of names) {
+    const array = into[name];
+    const length = array instanceof Float64Array ? lengthOfTypedArray.call(array) : -1;
+    if (length < room) {
+      const got = length < 0 ? typeName(array) : `${length} values`;
+      fail(`into ${name} must be a Float64Array of at least ${roomName} = ${room} values, got ${got}`, ['into']);
+    }
+    arrays[name] = array;
+  }
+  return arrays;
+}
+
 /**
  * The reader for a core whose parameters have these keys (the core's
  * parameter_names(), in their order).
@@ -117,14 +141,101 @@ export function createReader(parameterKeys) {
     return { given, texts, certified };
   }
 
+  // boundsMany's cases: { given, columns, count } with the values written to
+  // numbers and the columns (Float64Arrays of their own) listed by index:
+  // bit i of columns marks parameter i as a column. From an object of
+  // numbers and Float64Arrays of one length, or an array of parameter objects.
+  function cases(input, numbers) {
+    if (Array.isArray(input)) return casesOfObjects(input, numbers);
+    checkObject(input, 'cases');
+    checkKeys(input, 'unknown parameter', isParameter);
+    let given = 0;
+    let columns = 0;
+    let count;
+    let countKey;
+    const arrays = [];
+    for (let i = 0; i < parameterKeys.length; ++i) {
+      const key = parameterKeys[i];
+      const value = input[key];
+      if (value === undefined) continue;
+      given |= 1 << i;
+      if (typeof value === 'number') {
+        numbers[i] = value;
+        continue;
+      }
+      if (!(value instanceof Float64Array)) fail(`${key} must be a number or a Float64Array, got ${typeName(value)}`, [key]);
+      const length = lengthOfTypedArray.call(value);
+      if (count === undefined) {
+        [count, countKey] = [length, key];
+      } else if (length !== count) {
+        fail(`${key} must have as many cases as ${countKey}, ${count}, got ${length}`, [key]);
+      }
+      columns |= 1 << i;
+      arrays[i] = value;
+    }
+    if (count === undefined) fail('cases must have at least one Float64Array column', []);
+    if (count > LIMITS.samples) fail(`cases must be at most ${LIMITS.samples}, got ${count}`, [countKey]);
+    return { given, columns, count, arrays };
+  }
+
+  // An array of parameter objects as columns, every key of the first case in every case.
+  function casesOfObjects(list, numbers) {
+    const count = list.length;
+    if (count > LIMITS.samples) fail(`cases must be at most ${LIMITS.samples}, got ${count}`, []);
+    if (count === 0) fail('cases must have at least one case', []);
+    const first = list[0];
+    checkObject(first, 'case 0');
+    checkKeys(first, 'case 0: unknown parameter', isParameter);
+    const present = parameterKeys.filter((key) => first[key] !== undefined);
+    const arrays = [];
+    let given = 0;
+    for (const key of present) {
+      const i = indexOf.get(key);
+      given |= 1 << i;
+      arrays[i] = new Float64Array(count);
+    }
+    for (let row = 0; row < count; ++row) {
+      const object = list[row];
+      checkObject(object, `case ${row}`);
+      checkKeys(object, `case ${row}: unknown parameter`, (key) => present.includes(key));
+      for (const key of present) {
+        const value = object[key];
+        if (typeof value !== 'number') fail(`case ${row}: ${key} must be a number, got ${typeName(value)}`, [key]);
+        arrays[indexOf.get(key)][row] = value;
+      }
+    }
+    numbers.fill(0);
+    return { given, columns: given, count, arrays };
+  }
+
   return {
     parameters,
+    cases,
     // { range: [from, to, points], model: [j, b, d] or undefined, over: 'aDes' or 'v' }
     sweep(range) {
       const numbers = numbersOf(range, 'sweep', ['from', 'to', 'points'], ['model', 'over']);
       const { model, over = 'aDes' } = range;
       if (over !== 'aDes' && over !== 'v') fail(`sweep over must be 'aDes' or 'v', got ${typeName(over) === 'string' ? `'${over.slice(0, 40)}'` : typeName(over)}`, ['over']);
       return { range: numbers, model: model === undefined ? undefined : numbersOf(model, 'model', ['j', 'b', 'd']), over };
+    },
+    // boundsMany's options: { into: { torque, lo, hi, worstError } },
+    // Float64Arrays of at least count values each; read into an object of
+    // their own. Undefined without into.
+    manyInto(options, count) {
+      return intoArrays(options, 'boundsMany', ['torque', 'lo', 'hi', 'worstError'], count, 'count');
+    },
+    // sweep's options: { into: { aDes, lo, hi, selected } }, Float64Arrays the
+    // band over aDes is written to, each of at least points + 2 values (the
+    // kinks add up to two), selected exactly when the range has a model.
+    into(options, sweep) {
+      if (options?.into !== undefined && sweep.over === 'v') {
+        fail("sweep option into is for sweeps over aDes, got over 'v'", ['into']);
+      }
+      const names = sweep.model === undefined ? ['aDes', 'lo', 'hi'] : ['aDes', 'lo', 'hi', 'selected'];
+      // A count the core refuses is named by the core, before into.
+      const points = sweep.range[2];
+      const room = Number.isInteger(points) && points >= 2 && points <= LIMITS.samples ? points + 2 : 0;
+      return intoArrays(options, 'sweep', names, room, 'points + 2');
     },
     model: (model) => numbersOf(model, 'model', ['j', 'b', 'd']),
     position: (position) => numbersOf(position, 'position', ['sJ', 'sB', 'sD']),

@@ -1,6 +1,6 @@
 # The core as an ES module for browsers and Node, at a stable path:
 # build/wasm/accel_core.mjs and build/wasm/accel_core.wasm.
-add_executable(accel_core_wasm core_bindings.cpp conversions.cpp heap_blocks.cpp sample_bindings.cpp velocity_bindings.cpp)
+add_executable(accel_core_wasm core_bindings.cpp bounds_many_bindings.cpp conversions.cpp heap_blocks.cpp sample_bindings.cpp velocity_bindings.cpp)
 target_link_libraries(accel_core_wasm PRIVATE accel_core)
 set_target_properties(accel_core_wasm PROPERTIES
   OUTPUT_NAME accel_core

@@ -14,6 +14,7 @@
 #include <emscripten/emscripten.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -105,20 +106,23 @@ void write_bounds(const CertifiedBounds& bounds) {
   out.put(bounds.worst_error_enclosure.value_or(Interval{0, 0}));
 }
 
-// The last sweep's band: its arrays stay where the result block points until accel_release_band.
-std::optional<Result<Band>>& last_band() {
-  static std::optional<Result<Band>> band;
-  return band;
-}
-
 // The sweep varies the request itself, so aDes and torque are ignored (once
-// read as numbers, or in certified mode as decimals).
-Result<Band> band_of(const GivenParameters& parameters, bool certified, const SweepRange& range,
-                     const std::optional<JointModel>& selected) {
+// read as numbers, or in certified mode as decimals). The band's length.
+Result<std::size_t> band_into_block(const GivenParameters& parameters, bool certified,
+                                    const SweepRange& range,
+                                    const std::optional<JointModel>& selected) {
   if (certified) {
     const auto set = interval_parameter_set(parameters, Request::varied);
     if (!set.ok()) return set.input_error();
-    return certified_sweep_band(set.value(), range, selected);
+    const auto band = certified_sweep_band(set.value(), range, selected);
+    if (!band.ok()) return band.input_error();
+    const Band& lines = band.value();
+    const std::size_t n = lines.a_des.size();
+    double* at = output_block(n * (selected ? 4 : 3));
+    for (const auto* line : {&lines.a_des, &lines.a_min, &lines.a_max, &lines.selected}) {
+      at = std::copy(line->begin(), line->end(), at);
+    }
+    return n;
   }
   // A zero torque stands in for the request so that the core still checks the box and v.
   ParameterSet state = parameter_set(parameters);
@@ -126,7 +130,9 @@ Result<Band> band_of(const GivenParameters& parameters, bool certified, const Sw
   state.torque = 0;
   const auto resolved = resolve_case(state);
   if (!resolved.ok()) return resolved.input_error();
-  return sweep_band(resolved.value().family, resolved.value().command.velocity, range, selected);
+  double* out = output_block(band_room(range, selected.has_value()));
+  return sweep_band_into(resolved.value().family, resolved.value().command.velocity, range,
+                         selected, out);
 }
 
 // model: [j, b, d].
@@ -214,8 +220,8 @@ extern "C" EMSCRIPTEN_KEEPALIVE int accel_bounds() {
 
 // The band over a_des at the parameter block's v; with_model != 0 adds the
 // line of the model (j, b, d). The result block then holds the band's length
-// and the byte offsets of its arrays aDes, lo, hi, nominal and selected,
-// valid until accel_release_band; 0 for a broken rule (lastFailure()).
+// n and the byte offset of the output block: [a_des | a_min | a_max |
+// selected], n doubles each (sweep_band_into); 0 for a broken rule (lastFailure()).
 extern "C" EMSCRIPTEN_KEEPALIVE int accel_sweep(double from, double to, double points,
                                                 int with_model, double j, double b, double d) {
   using namespace accel;
@@ -224,23 +230,13 @@ extern "C" EMSCRIPTEN_KEEPALIVE int accel_sweep(double from, double to, double p
   if (!count.ok()) return failed(count);
   std::optional<JointModel> selected;
   if (with_model != 0) selected = JointModel{j, b, d};
-  auto& kept = last_band();
-  kept = band_of(given_parameters(), certified_requested(), {from, to, count.value()}, selected);
-  if (!kept->ok()) return failed(*kept);
-  const Band& band = kept->value();
-  auto& block = result_block();
-  block[0] = static_cast<double>(band.a_des.size());
-  block[1] = heap_offset(band.a_des.data());
-  block[2] = heap_offset(band.a_min.data());
-  block[3] = heap_offset(band.a_max.data());
-  block[4] = heap_offset(band.nominal.data());
-  block[5] = heap_offset(band.selected.data());
+  const auto band = band_into_block(given_parameters(), certified_requested(),
+                                    {from, to, count.value()}, selected);
+  if (!band.ok()) return failed(band);
+  result_block()[0] = static_cast<double>(band.value());
+  result_block()[1] = heap_offset(output_block());
   return 1;
 }
-
-// Frees the last sweep's band once JS has copied it, so that memory between
-// calls holds none (a sweep of 10^7 points holds 0.4 GB).
-extern "C" EMSCRIPTEN_KEEPALIVE void accel_release_band() { accel::wasm::last_band().reset(); }
 
 EMSCRIPTEN_BINDINGS(accel_core) {
   using namespace accel::wasm;

@@ -3,6 +3,7 @@
 #include <emscripten/bind.h>
 #include <emscripten/emscripten.h>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,16 @@ namespace {
 std::vector<char>& text_block() {
   static std::vector<char> bytes;
   return bytes;
+}
+
+std::unique_ptr<double[]>& output_array() {
+  static std::unique_ptr<double[]> block;
+  return block;
+}
+
+std::unique_ptr<double[]>& input_array() {
+  static std::unique_ptr<double[]> block;
+  return block;
 }
 
 InputError& failure_slot() {
@@ -33,6 +44,7 @@ val heap_layout() {
   layout.set("givenSlot", kGivenSlot);
   layout.set("textsSlot", kTextsSlot);
   layout.set("certifiedSlot", kCertifiedSlot);
+  layout.set("columnsSlot", kColumnsSlot);
   layout.set("results", heap_offset(result_block().data()));
   layout.set("resultSlots", kResultSlots);
   return layout;
@@ -77,6 +89,14 @@ GivenParameters given_parameters() {
   return parameters;
 }
 
+double* output_block(std::size_t doubles) {
+  output_array().reset(new double[doubles]);
+  return output_array().get();
+}
+
+double* output_block() { return output_array().get(); }
+double* input_block() { return input_array().get(); }
+
 bool certified_requested() { return parameter_block()[kCertifiedSlot] != 0; }
 
 int failed(const InputError& error) {
@@ -92,6 +112,26 @@ extern "C" EMSCRIPTEN_KEEPALIVE double accel_text_block(double bytes) {
   auto& block = accel::wasm::text_block();
   block.resize(static_cast<std::size_t>(bytes));
   return accel::wasm::heap_offset(block.data());
+}
+
+// Room for doubles JS copies in (boundsMany's columns): its byte offset. It
+// may grow the memory, as accel_text_block may.
+extern "C" EMSCRIPTEN_KEEPALIVE double accel_input_block(double doubles) {
+  auto& block = accel::wasm::input_array();
+  block.reset(new double[static_cast<std::size_t>(doubles)]);
+  return accel::wasm::heap_offset(block.get());
+}
+
+// The byte offset of the last call's output block.
+extern "C" EMSCRIPTEN_KEEPALIVE double accel_output_offset() {
+  return accel::wasm::heap_offset(accel::wasm::output_block());
+}
+
+// Frees a call's arrays once JS has copied them, so that memory between calls
+// holds none (a sweep of 10^7 points holds 0.4 GB).
+extern "C" EMSCRIPTEN_KEEPALIVE void accel_release_blocks() {
+  accel::wasm::output_array().reset();
+  accel::wasm::input_array().reset();
 }
 
 EMSCRIPTEN_BINDINGS(accel_heap_blocks) {

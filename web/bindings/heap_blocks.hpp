@@ -11,6 +11,8 @@
 //                     slot i holds its length in UTF-8 bytes, and the texts
 //                     lie one after the other, in key order, in the text block
 //   kCertifiedSlot    1 for certified bounds, else 0
+//   kColumnsSlot      boundsMany: bit i set: parameter i is a column, slot i
+//                     holds its byte offset (in the input block)
 // A key that joins the table takes the next slot, and the flags move up with
 // it: the JS side reads every index from heapLayout() at load.
 #pragma once
@@ -33,7 +35,8 @@ inline constexpr std::size_t kKeys =
 inline constexpr std::size_t kGivenSlot = kKeys;
 inline constexpr std::size_t kTextsSlot = kKeys + 1;
 inline constexpr std::size_t kCertifiedSlot = kKeys + 2;
-inline constexpr std::size_t kParameterSlots = kKeys + 3;
+inline constexpr std::size_t kColumnsSlot = kKeys + 3;
+inline constexpr std::size_t kParameterSlots = kKeys + 4;
 // The longest result: certified bounds (web/api/heap-calls.mjs reads it).
 inline constexpr std::size_t kResultSlots = 64;
 
@@ -43,6 +46,13 @@ inline double heap_offset(const void* pointer) {
   return static_cast<double>(reinterpret_cast<std::uintptr_t>(pointer));
 }
 std::array<double, kResultSlots>& result_block();
+
+// A call's arrays, for JS to copy out: doubles of room, left as malloc gives
+// them (no zero-fill), until accel_release_blocks frees them; output_block()
+// is the last one. Likewise input_block for arrays JS copies in.
+double* output_block(std::size_t doubles);
+double* output_block();
+double* input_block();
 
 // The parameters as the block holds them: bit i of given says whether
 // parameter_names()[i] was given; it is then numbers[i], or in certified mode

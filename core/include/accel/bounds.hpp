@@ -55,6 +55,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -299,6 +300,20 @@ struct Band {
 
 Result<Band> sweep_band(const ModelFamily& family, double velocity, const SweepRange& range,
                         const std::optional<JointModel>& selected = std::nullopt);
+
+// The room sweep_band_into needs, in doubles: range.points + 2 requests (the
+// kinks add at most two) for each of a_des, a_min, a_max and, with a selected
+// model, selected. range.points as sweep_points gives it.
+std::size_t band_room(const SweepRange& range, bool with_selected);
+
+// sweep_band's band written into out (band_room doubles, left as they are
+// beyond what is written): with n the band's length, which it returns, a_des
+// at out, a_min at out + n, a_max at out + 2n and the selected model's line at
+// out + 3n. The nominal line is a_des itself and is not written; nothing is
+// zero-filled first, and each value is checked in the loop that computes it.
+Result<std::size_t> sweep_band_into(const ModelFamily& family, double velocity,
+                                    const SweepRange& range,
+                                    const std::optional<JointModel>& selected, double* out);
 
 // What a band holds besides its ends, which certified_sweep_band shares: the
 // requests, the nominal line and the selected model's line, after the checks
