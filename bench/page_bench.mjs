@@ -149,8 +149,9 @@ async function coldLoad(browser, url, { files = false } = {}) {
     return {
       html: performance.getEntriesByType('navigation')[0].responseEnd,
       script: entry('/lab.js').responseEnd,
-      wasmAsked: entry('/accel_core.wasm').startTime,
-      wasm: entry('/accel_core.wasm').responseEnd,
+      // The bare page has no wasm.
+      wasmAsked: entry('/accel_core.wasm')?.startTime ?? NaN,
+      wasm: entry('/accel_core.wasm')?.responseEnd ?? NaN,
       band: window.firstBand,
     };
   });
@@ -227,18 +228,36 @@ function pageBytes(files, bundle) {
   return { rows, total: rows.map((row) => row.size).reduce(plus), minified: bundle.minified };
 }
 
+// The bare baseline: bench/bare_page.js bundled as lab.js with the same
+// Chart.js, in a page of one canvas the size of the lab's chart.
+async function bareSite() {
+  const dir = `${out}bare`;
+  await rm(dir, { recursive: true, force: true });
+  await mkdir(dir, { recursive: true });
+  await build({ ...BUNDLE_OPTIONS, entryPoints: [`${root}bench/bare_page.js`], outfile: `${dir}/lab.js` });
+  await writeFile(`${dir}/index.html`, '<!doctype html><meta charset="utf-8"><title>bare</title>'
+    + '<div style="width:800px;height:400px"><canvas></canvas></div><script type="module" src="lab.js"></script>\n');
+  return dir;
+}
+
 await mkdir(out, { recursive: true });
 // First, so that a site built from other sources fails before the minutes of measuring.
 const bundle = await splitBundle(await readFile(`${SITE_DIR}/lab.js`));
 const lab = await startLab();
 const bigSite = await startServer({ port: 0, root: await siteWithPoints(BIG_SWEEP) });
+const bare = await startServer({ port: 0, root: await bareSite() });
 try {
   const redraw = [
     await redrawFigures(lab.browser, lab.url, SWEEP_POINTS),
     await redrawFigures(lab.browser, bigSite.url, BIG_SWEEP),
   ];
+  // The lab's loads and the bare page's in turn, so that both meet the machine in the same state.
   const loads = [];
-  for (let i = 0; i < COLD_LOADS; ++i) loads.push(await coldLoad(lab.browser, lab.url, { files: i === 0 }));
+  const bareLoads = [];
+  for (let i = 0; i < COLD_LOADS; ++i) {
+    loads.push(await coldLoad(lab.browser, lab.url, { files: i === 0 }));
+    bareLoads.push((await coldLoad(lab.browser, bare.url)).timing.band);
+  }
   const timings = loads.map((load) => load.timing);
   const coldLoads = Object.fromEntries(Object.keys(timings[0]).map((key) => [key, median(timings.map((t) => t[key]))]));
   const bytes = pageBytes(loads[0].files, bundle);
@@ -248,12 +267,13 @@ try {
     // Other work on the machine moves these figures more than any other step's.
     loadAverage: os.loadavg(),
     redraw,
-    coldLoad: { runs: COLD_LOADS, median: coldLoads, band: timings.map((t) => t.band) },
+    coldLoad: { runs: COLD_LOADS, median: coldLoads, band: timings.map((t) => t.band), bareBand: bareLoads },
     bytes: { ...bytes, files: loads[0].files.map(({ path, type }) => ({ path, type })) },
   };
   console.log(pageTables(result));
   await writeFile(`${out}page.json`, `${JSON.stringify(result, null, 2)}\n`);
 } finally {
   await bigSite.close();
+  await bare.close();
   await lab.close();
 }

@@ -1,5 +1,6 @@
-// Combines the benchmark steps' JSON files into one table, checks the targets
-// of issue #8, and writes build/bench/results.json and results.md.
+// Combines the benchmark steps' JSON files into one table of the targets of
+// issue 15 (printed), with every figure and the older targets of issue #8
+// below it in build/bench/results.md; writes build/bench/results.json too.
 //
 // Usage: node bench/report.mjs STEP.json...  A step file is Google Benchmark's
 // JSON (core_bench), { step, figures: [{ group, variant, n, nsPerSample,
@@ -120,19 +121,75 @@ const targets = [
 const targetTable = table(['target', 'measured', 'met'],
   targets.map((t) => [t.target, t.measured, t.met ? 'yes' : 'NO']));
 
-const report = [
-  `Machine: ${machine.cpu}, load average ${machine.loadAverage}; a fresh page costs ` +
-    `${machine.freshPageMicroseconds.toFixed(1)} µs. ${machine.compiler}; ${machine.emscripten}; Node ${machine.node}.`,
-  'ns a sample: CPU time (the CLI: wall time, a process each run), median of the repetitions; ' +
-    'spread: (max - min) / median.',
-  '', figureTable, '', scalingTable, '',
+// The targets of issue 15, every one a row: its figure, the spread of the
+// figures it comes from, the ratio it is judged by, the target, met or missed.
+const spreadOf = (...fs) => (fs.every(Boolean) ? percent(Math.max(...fs.map((f) => f.spread))) : '');
+const perCall = (f) => (f ? `${(f.nsPerSample * f.n / 1e3).toPrecision(3)} µs` : 'not measured');
+function speedRow(what, mine, other, atLeast) {
+  if (!mine || !other) return [what, 'not measured', '', '', `>= ${atLeast}x`, 'missed'];
+  const speed = other.nsPerSample / mine.nsPerSample;
+  return [what, `${perCall(mine)} against ${perCall(other)}`, spreadOf(mine, other), `${speed.toPrecision(2)}x`,
+    `>= ${atLeast}x`, speed >= atLeast ? 'met' : 'missed'];
+}
+const loadSpread = (values) => percent((Math.max(...values) - Math.min(...values)) / median(values));
+const pageRows = [];
+if (page) {
+  const { coldLoad, bytes, redraw } = page;
+  if (coldLoad.bareBand) {
+    const [lab, bare] = [median(coldLoad.band), median(coldLoad.bareBand)];
+    pageRows.push(['first band drawn vs a bare page with the same Chart.js', `${lab.toFixed(0)} ms against ${bare.toFixed(0)} ms`,
+      `${loadSpread(coldLoad.band)}, ${loadSpread(coldLoad.bareBand)}`, `${(lab / bare).toFixed(2)}x`, '<= 1.2x',
+      lab / bare <= 1.2 ? 'met' : 'missed']);
+  }
+  const kB = (x) => (x / 1000).toFixed(1);
+  pageRows.push(['whole page, gzip -6 over every file it loads', `${kB(bytes.total.gzip6)} kB`, '', '', '<= 110 kB',
+    bytes.total.gzip6 <= 110_000 ? 'met' : 'missed']);
+  pageRows.push(['whole page, brotli', `${kB(bytes.total.brotli)} kB`, '', '', '<= 90 kB',
+    bytes.total.brotli <= 90_000 ? 'met' : 'missed']);
+  for (const r of redraw) {
+    const ratio = r.redraw.p95 / r.alone.p95;
+    pageRows.push([`slider input to redrawn, p95, vs Chart.js's update('none'), ${r.points} points`,
+      `${r.redraw.p95.toFixed(1)} ms against ${r.alone.p95.toFixed(1)} ms`, `p50 ${r.redraw.p50.toFixed(1)}, max ${r.redraw.max.toFixed(1)}`,
+      `${ratio.toFixed(2)}x`, '<= 1.2x', ratio <= 1.2 ? 'met' : 'missed']);
+  }
+}
+const plainCall = find('bounds', 'wasm', 1);
+const [certifiedCall, peerCall] = [find('bounds', 'wasm-certified', 1), find('bounds', 'interval-arithmetic', 1)];
+const certifiedBand = find('sweep', 'certified', 201);
+const plainBand = find('sweep', 'core', 201);
+const issueRows = [
+  speedRow('JS API sweep, 201 points, vs the same formula in plain JS', find('sweep', 'wasm', 201), find('sweep', 'js', 201), 2),
+  speedRow('  the same with into (arrays the caller reuses)', find('sweep', 'wasm-into', 201), find('sweep', 'js', 201), 2),
+  speedRow('JS API sweep, 10^6 points, vs plain JS (copies included)', find('sweep', 'wasm', 1_000_000), find('sweep', 'js', 1_000_000), 1),
+  ['plain bounds() per call through the JS API', perCall(plainCall), spreadOf(plainCall), '', '<= 1 µs',
+    plainCall && plainCall.nsPerSample <= 1000 ? 'met' : 'missed'],
+  speedRow('certified bounds() per call vs interval-arithmetic, same case', certifiedCall, peerCall, 1),
+  certifiedBand && plainBand
+    ? ['certified band point vs a plain one (native, 201 points)', `${ns(certifiedBand.nsPerSample)} ns against ${ns(plainBand.nsPerSample)} ns`,
+      spreadOf(certifiedBand, plainBand), `${(plainBand.nsPerSample / certifiedBand.nsPerSample).toPrecision(2)}x`, '>= 0.1x',
+      plainBand.nsPerSample / certifiedBand.nsPerSample >= 0.1 ? 'met' : 'missed']
+    : ['certified band point vs a plain one (native)', 'not measured', '', '', '>= 0.1x', 'missed'],
+  ...pageRows,
+  speedRow('boundsMany, 10^6 cases, vs the CLI --batch of 10^6 lines', find('many', 'wasm', 1_000_000), find('cli-batch', 'cli', 1_000_000), 1),
+];
+const issueTable = table(['what', 'figure', 'spread', 'ratio', 'target', 'met'], issueRows);
+
+const header = `Machine: ${machine.cpu}, load average ${machine.loadAverage}; a fresh page costs ` +
+  `${machine.freshPageMicroseconds.toFixed(1)} µs. ${machine.compiler}; ${machine.emscripten}; Node ${machine.node}` +
+  `${page ? `; Chromium ${page.chromium}` : ''}.\nFigures: CPU time, median of the repetitions (the CLI: wall time, ` +
+  'a process each run; the page: wall time in Chromium); spread: (max - min) / median; ratio: how many times faster ' +
+  '(or, for the page, how many times longer).';
+const details = [
+  '', 'ns a sample:', '', figureTable, '', scalingTable, '',
   ...(page ? [`The page in Chromium ${page.chromium}:`, pageTables(page), ''] : []),
   targetTable, '',
   ...(costs ? [`WebAssembly costs: a sweep call at 2 points ${ns(costs.sweepCallNs)} ns; at 10^4, copying ` +
     `four arrays out of the heap ${ns(costs.copyOutNsPerSample)} ns a sample, allocating plain JS's ` +
     `three ${ns(costs.jsAllocationNsPerSample)} ns a sample.`, ''] : []),
-].join('\n');
+];
+const report = [header, '', issueTable, ''].join('\n');
 console.log(report);
-await writeFile(new URL('build/bench/results.md', root), report);
+console.log('Every figure behind it: build/bench/results.md');
+await writeFile(new URL('build/bench/results.md', root), [report, ...details].join('\n'));
 await writeFile(new URL('build/bench/results.json', root),
-  `${JSON.stringify({ machine, figures, page, targets, costs }, null, 2)}\n`);
+  `${JSON.stringify({ machine, figures, page, targets, issueRows, costs }, null, 2)}\n`);

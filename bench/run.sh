@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The benchmarks (npm run bench; not part of npm test). Builds the native
 # benchmarks, the WebAssembly core with and without SIMD, and the page; runs
-# each step, each printing its table and writing build/bench/STEP.json, then
-# prints the combined tables and the targets, written to
-# build/bench/results.{json,md}.
+# each step, each writing build/bench/STEP.json (its own table goes to
+# build/bench/STEP.log), then prints one table of every target, with every
+# figure in build/bench/results.{json,md}.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -38,24 +38,24 @@ steps=()
 echo "== Native: the core against the hand-written loop (Google Benchmark, CPU time)"
 build/bench/native/bench/core_bench --benchmark_repetitions=7 --benchmark_min_time=0.2 \
   --benchmark_display_aggregates_only=true \
-  --benchmark_out=build/bench/native.json --benchmark_out_format=json
+  --benchmark_out=build/bench/native.json --benchmark_out_format=json >build/bench/native.log
 steps+=(build/bench/native.json)
 
 echo "== WebAssembly in Node: the JS API against a plain-JS loop"
 # V8's concurrent GC threads, competing for the two shared cores, made the
 # small-array figures vary fivefold between runs; on the main thread the GC
 # is still timed, and the figures repeat.
-node --single-threaded-gc bench/wasm_bench.mjs
+node --single-threaded-gc bench/wasm_bench.mjs >build/bench/wasm.log
 steps+=(build/bench/wasm.json)
 
 echo "== The CLI: accel-bounds --trajectory end to end"
-node bench/cli_bench.mjs build/bench/native/accel-bounds
+node bench/cli_bench.mjs build/bench/native/accel-bounds >build/bench/cli.log
 steps+=(build/bench/cli.json)
 
 echo "== The page in Chromium: slider to redraw, cold load, bytes"
 node scripts/build-site.mjs >/dev/null
 # Chromium runs with glibc's usual settings, as on a student's machine.
-env -u GLIBC_TUNABLES node bench/page_bench.mjs
+env -u GLIBC_TUNABLES node bench/page_bench.mjs >build/bench/page.log
 steps+=(build/bench/page.json)
 
 echo "== All figures"

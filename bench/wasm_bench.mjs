@@ -5,6 +5,8 @@
 // numbers. Prints a table and writes build/bench/wasm.json.
 import { mkdir, readFile, writeFile } from 'node:fs/promises';
 
+import ia from 'interval-arithmetic';
+
 import { loadCore } from '../web/api/index.mjs';
 import { table, ns, percent } from './table.mjs';
 import { measure } from './timing.mjs';
@@ -94,14 +96,42 @@ for (const [name, core] of Object.entries(cores)) {
   assertSame(`${name} trajectory`, core.trajectory(box, check), plainTrajectory(box, check));
 }
 
+// The peer for certified bounds: the lesson's formula in the npm library
+// interval-arithmetic (outward-rounded interval operations), whose enclosure
+// is looser than ours (each operation rounded on its own, J twice).
+function peerCertified({ jHat, bHat, rJ, rB, dMax, v, aDes }) {
+  const J = ia.sub(ia.Interval(jHat), ia.Interval(-rJ, rJ));
+  const B = ia.add(ia.Interval(bHat), ia.Interval(-rB, rB));
+  const tau = ia.add(ia.mul(ia.Interval(jHat), ia.Interval(aDes)), ia.mul(ia.Interval(bHat), ia.Interval(v)));
+  const N = ia.add(ia.sub(tau, ia.mul(B, ia.Interval(v))), ia.Interval(-dMax, dMax));
+  return ia.div(N, J);
+}
+
 const figures = [];
 const record = (group, variant, n, run) => figures.push({ group, variant, n, ...measure(run, n) });
-for (const points of [201, 10_000]) {
+const reused = (n) => ({ aDes: new Float64Array(n + 2), lo: new Float64Array(n + 2), hi: new Float64Array(n + 2) });
+for (const points of [201, 10_000, 1_000_000]) {
+  const into = reused(points);
+  assertSame('into sweep', cores.wasm.sweep(sweepParams, { from, to, points }, { into }), plainSweep(box, velocity, points));
   record('sweep', 'js', points, () => plainSweep(box, velocity, points).hi[points - 1]);
   for (const [name, core] of Object.entries(cores)) {
     record('sweep', name, points, () => sweepOf(core, points).hi[points - 1]);
   }
+  record('sweep', 'wasm-into', points, () => cores.wasm.sweep(sweepParams, { from, to, points }, { into }).hi[points - 1]);
 }
+
+// One call: plain, certified and the peer library on the lesson's case.
+const lessonCase = { ...box, v: velocity, aDes: 1 };
+const certifiedCase = { ...lessonCase, certified: true };
+const [ours, peer] = [cores.wasm.bounds(certifiedCase).acceleration, peerCertified(lessonCase)];
+if (!(peer.lo <= ours[0][0] && ours[1][1] <= peer.hi)) throw new Error('wasm_bench: the peer library encloses less');
+record('bounds', 'wasm', 1, () => cores.wasm.bounds(lessonCase).acceleration[1]);
+record('bounds', 'wasm-certified', 1, () => cores.wasm.bounds(certifiedCase).acceleration[1][1]);
+record('bounds', 'interval-arithmetic', 1, () => peerCertified(lessonCase).hi);
+
+// A million cases in one boundsMany call (v and aDes columns), as the CLI's --batch takes them.
+const manySamples = trajectorySamples(1_000_000);
+record('many', 'wasm', 1_000_000, () => cores.wasm.boundsMany({ ...box, ...manySamples }).hi[999_999]);
 for (const n of [10_000, 100_000, 1_000_000]) {
   const samples = trajectorySamples(n);
   record('trajectory', 'js', n, () => plainTrajectory(box, samples).hi[n - 1]);
@@ -110,10 +140,9 @@ for (const n of [10_000, 100_000, 1_000_000]) {
   }
 }
 
-// Where the WebAssembly time goes: the fixed cost of a call (Embind reading
-// the argument objects and building the result object, at 2 points), and
-// copying four arrays with slice(), as the binding copies a band out of the
-// heap, against allocating the three arrays of the plain-JS loop.
+// Where the WebAssembly time goes: the fixed cost of a call (at 2 points),
+// and copying four arrays with slice() against allocating the three arrays
+// of the plain-JS loop.
 const heap = new Float64Array(10_000);
 const costs = {
   sweepCallNs: measure(() => sweepOf(cores.wasm, 2).hi[1], 1).nsPerSample,
