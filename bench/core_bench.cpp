@@ -68,9 +68,10 @@ struct HandBand {
 HandBand hand_sweep(const ModelFamily& f, double v, int points) {
   HandBand band{std::vector<double>(points), std::vector<double>(points),
                 std::vector<double>(points)};
-  const double step = (kTo - kFrom) / (points - 1);
+  // The core's requests (request_grid.hpp): for these ends the numerator is
+  // exact, so one division rounds the request correctly.
   for (int i = 0; i < points; ++i) {
-    band.a_des[i] = i + 1 < points ? kFrom + step * i : kTo;
+    band.a_des[i] = (kFrom * (points - 1 - i) + kTo * i) / (points - 1);
     const HandSample sample = hand_bound(f, v, band.a_des[i]);
     band.a_min[i] = sample.a_min;
     band.a_max[i] = sample.a_max;

@@ -44,9 +44,10 @@ function plainSweep(params, v, points) {
   const aDes = new Float64Array(points);
   const lo = new Float64Array(points);
   const hi = new Float64Array(points);
-  const step = (to - from) / (points - 1);
+  // The core's requests (request_grid.hpp): for these ends the numerator is
+  // exact, so one division rounds the request correctly.
   for (let i = 0; i < points; ++i) {
-    aDes[i] = i + 1 < points ? from + step * i : to;
+    aDes[i] = (from * (points - 1 - i) + to * i) / (points - 1);
     boundAt(b, v, aDes[i], lo, hi, i);
   }
   return { aDes, lo, hi };
