@@ -22,21 +22,32 @@ const from = 0.5;
 const to = 2.5;
 
 // The deliberate copy of the formula: the baseline, written as one would from
-// the lesson in plain JavaScript, with all four quotients and no validation.
+// the lesson in plain JavaScript, with all four quotients and no validation,
+// in the lesson's error form as core_bench.cpp's hand loop: N = Jhat a_des +
+// (Bhat - B) v + d, with Bhat - B in [-rB, rB], at its least and greatest.
 function resolvedBox({ jHat, bHat, rJ, rB, dMax }) {
-  return { jHat, bHat, jMin: jHat - rJ, jMax: jHat + rJ, bMin: bHat - rB, bMax: bHat + rB, dMax };
+  return { jHat, bHat, rJ, rB, jMin: jHat - rJ, jMax: jHat + rJ, dMax };
 }
 
 // Writes a_min and a_max at request a and velocity v to lo[i] and hi[i]
-// (V8 inlines it; no array a sample); returns the torque.
-function boundAt(b, v, a, lo, hi, i) {
-  const tau = b.jHat * a + b.bHat * v;
-  const nMin = tau + Math.min(-b.bMin * v, -b.bMax * v) - b.dMax;
-  const nMax = tau + Math.max(-b.bMin * v, -b.bMax * v) + b.dMax;
+// (V8 inlines it; no array a sample); with torque (a trajectory), also the
+// torque to torque[i], and returns the worst error.
+function boundAt(b, v, a, lo, hi, i, torque) {
+  const wLo = -b.rB * v;
+  const wHi = b.rB * v;
+  const rMin = Math.min(wLo, wHi) - b.dMax;
+  const rMax = Math.max(wLo, wHi) + b.dMax;
+  const nMin = b.jHat * a + rMin;
+  const nMax = b.jHat * a + rMax;
   const q0 = nMin / b.jMin, q1 = nMin / b.jMax, q2 = nMax / b.jMin, q3 = nMax / b.jMax;
   lo[i] = Math.min(q0, q1, q2, q3);
   hi[i] = Math.max(q0, q1, q2, q3);
-  return tau;
+  if (torque === undefined) return 0;
+  torque[i] = b.jHat * a + b.bHat * v;
+  // (Jhat - J) a_des + (Bhat - B) v + d over the J each end takes, by the sign of its N.
+  const below = ((nMin >= 0 ? -b.rJ : b.rJ) * a + rMin) / (nMin >= 0 ? b.jMax : b.jMin);
+  const above = ((nMax >= 0 ? b.rJ : -b.rJ) * a + rMax) / (nMax >= 0 ? b.jMin : b.jMax);
+  return Math.max(Math.abs(below), Math.abs(above));
 }
 
 function plainSweep(params, v, points) {
@@ -60,10 +71,7 @@ function plainTrajectory(params, { v, aDes }) {
   const lo = new Float64Array(n);
   const hi = new Float64Array(n);
   const worstError = new Float64Array(n);
-  for (let i = 0; i < n; ++i) {
-    torque[i] = boundAt(b, v[i], aDes[i], lo, hi, i);
-    worstError[i] = Math.max(Math.abs(lo[i] - aDes[i]), Math.abs(hi[i] - aDes[i]));
-  }
+  for (let i = 0; i < n; ++i) worstError[i] = boundAt(b, v[i], aDes[i], lo, hi, i, torque);
   return { torque, lo, hi, worstError };
 }
 
@@ -101,10 +109,10 @@ for (const [name, core] of Object.entries(cores)) {
 // interval-arithmetic (outward-rounded interval operations), whose enclosure
 // is looser than ours (each operation rounded on its own, J twice).
 function peerCertified({ jHat, bHat, rJ, rB, dMax, v, aDes }) {
-  const J = ia.sub(ia.Interval(jHat), ia.Interval(-rJ, rJ));
-  const B = ia.add(ia.Interval(bHat), ia.Interval(-rB, rB));
-  const tau = ia.add(ia.mul(ia.Interval(jHat), ia.Interval(aDes)), ia.mul(ia.Interval(bHat), ia.Interval(v)));
-  const N = ia.add(ia.sub(tau, ia.mul(B, ia.Interval(v))), ia.Interval(-dMax, dMax));
+  const J = ia.sub(new ia.Interval(jHat), new ia.Interval(-rJ, rJ));
+  const B = ia.add(new ia.Interval(bHat), new ia.Interval(-rB, rB));
+  const tau = ia.add(ia.mul(new ia.Interval(jHat), new ia.Interval(aDes)), ia.mul(new ia.Interval(bHat), new ia.Interval(v)));
+  const N = ia.add(ia.sub(tau, ia.mul(B, new ia.Interval(v))), new ia.Interval(-dMax, dMax));
   return ia.div(N, J);
 }
 
@@ -125,9 +133,9 @@ for (const points of [201, 10_000, 1_000_000]) {
 const lessonCase = { ...box, v: velocity, aDes: 1 };
 const certifiedCase = { ...lessonCase, certified: true };
 const [ours, peer] = [cores.wasm.bounds(certifiedCase).acceleration, peerCertified(lessonCase)];
-if (!(peer.lo <= ours[0][0] && ours[1][1] <= peer.hi)) throw new Error('wasm_bench: the peer library encloses less');
+if (!(peer.lo <= ours[0] && ours[1] <= peer.hi)) throw new Error('wasm_bench: the peer library encloses less');
 record('bounds', 'wasm', 1, () => cores.wasm.bounds(lessonCase).acceleration[1]);
-record('bounds', 'wasm-certified', 1, () => cores.wasm.bounds(certifiedCase).acceleration[1][1]);
+record('bounds', 'wasm-certified', 1, () => cores.wasm.bounds(certifiedCase).acceleration[1]);
 record('bounds', 'interval-arithmetic', 1, () => peerCertified(lessonCase).hi);
 
 // A million cases in one boundsMany call (v and aDes columns), as the CLI's --batch takes them.
@@ -159,7 +167,7 @@ console.log(
   table(
     ['benchmark', 'n', 'variant', 'ns/sample', 'spread', 'speed vs plain JS'],
     figures.map((f) => [f.group, f.n, f.variant, ns(f.nsPerSample), percent(f.spread),
-      `${(jsFigure(f).nsPerSample / f.nsPerSample).toFixed(2)}x`]),
+      jsFigure(f) ? `${(jsFigure(f).nsPerSample / f.nsPerSample).toFixed(2)}x` : '']),
   ),
 );
 console.log(`\nA sweep call at 2 points: ${ns(costs.sweepCallNs)} ns. At 10^4, copying four arrays out of ` +
