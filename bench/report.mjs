@@ -16,7 +16,7 @@ import { table, ns, percent } from './table.mjs';
 
 const root = new URL('../', import.meta.url);
 
-// core_bench's runs are named group_variant/n, e.g. sweep_core/201.
+// core_bench's runs are named group_variant/n, e.g. sweep_core/201, or group_variant.
 function fromGoogleBenchmark({ benchmarks }) {
   const runs = new Map();
   for (const run of benchmarks.filter((b) => b.run_type === 'iteration')) {
@@ -24,7 +24,8 @@ function fromGoogleBenchmark({ benchmarks }) {
     runs.set(run.run_name, [...(runs.get(run.run_name) ?? []), perSample]);
   }
   return [...runs].map(([name, perSample]) => {
-    const [, group, variant, n] = name.match(/^(\w+)_(\w+)\/(\d+)$/);
+    // A run without an argument (bounds_certified) handles one case a call.
+    const [, group, variant, n = 1] = name.match(/^(\w+?)_(\w+)(?:\/(\d+))?$/);
     const middle = median(perSample);
     const spread = (Math.max(...perSample) - Math.min(...perSample)) / middle;
     return { group, variant, n: Number(n), nsPerSample: middle, spread, repetitions: perSample.length };

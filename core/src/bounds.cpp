@@ -208,12 +208,18 @@ double readable_neighbour(double kink) {
 // zero, with W v + d summed without rounding error (error-free
 // transformations, expansion.hpp) so that one rounding remains before the
 // division, then read as readable_neighbour says.
-double zero_crossing(const ModelFamily& family, double w, double velocity, double d) {
+// Only a kink within [from, to] is read so: readable_neighbour moves it by one
+// double at most, so one outside can only stay outside, and reading it takes
+// shortest round trips, which cost tens of microseconds in WebAssembly
+// (printf of long doubles in software), more than the rest of a sweep.
+double zero_crossing(const ModelFamily& family, double w, double velocity, double d,
+                     const SweepRange& range) {
   const double product = w * velocity;
   if (!exact::within_window(w, velocity, product)) return -(product + d) / family.j_hat;
   const auto [p, p_error] = exact::two_product(w, velocity);
   const auto [sum, sum_error] = exact::two_sum(p, d);
-  return readable_neighbour(-(sum + (sum_error + p_error)) / family.j_hat);
+  const double kink = -(sum + (sum_error + p_error)) / family.j_hat;
+  return kink >= range.from && kink <= range.to ? readable_neighbour(kink) : kink;
 }
 
 // The evenly spaced requests (request_grid.hpp) and the kinks between them,
@@ -230,8 +236,8 @@ std::size_t band_requests_into(const ModelFamily& family, double velocity, const
   const double w_min = velocity >= 0 ? w.lo : w.hi;
   const double w_max = velocity >= 0 ? w.hi : w.lo;
   const double slack = crossing_slack(family, velocity);
-  for (const double kink : {zero_crossing(family, w_min, velocity, d.lo),
-                            zero_crossing(family, w_max, velocity, d.hi)}) {
+  for (const double kink : {zero_crossing(family, w_min, velocity, d.lo, range),
+                            zero_crossing(family, w_max, velocity, d.hi, range)}) {
     if (!(kink > range.from && kink < range.to)) continue;
     double* at = std::lower_bound(out, end, kink);
     const bool on_grid = *at - kink <= slack || kink - *(at - 1) <= slack;
