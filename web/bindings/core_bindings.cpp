@@ -56,11 +56,11 @@ class ResultWriter {
   std::size_t at_ = 0;
 };
 
+// What plain and certified bounds share, a value a number or an interval:
 // torque, numerator, acceleration, (has, value) of the worst error, the four
-// candidates (numerator end, inertia end, acceleration, attainsMin,
-// attainsMax), the box, errorBound (numerator, acceleration, worst error).
-void write_bounds(const AccelerationBounds& bounds, const ModelFamily& family) {
-  ResultWriter out;
+// candidates (numerator end, inertia end, acceleration, attainsMin, attainsMax).
+template <typename Bounds>
+void write_common(ResultWriter& out, const Bounds& bounds) {
   out.put(bounds.torque);
   out.put(bounds.numerator);
   out.put(bounds.acceleration);
@@ -72,6 +72,12 @@ void write_bounds(const AccelerationBounds& bounds, const ModelFamily& family) {
     out.put(c.attains_min);
     out.put(c.attains_max);
   }
+}
+
+// write_common, the box, errorBound (numerator, acceleration, worst error).
+void write_bounds(const AccelerationBounds& bounds, const ModelFamily& family) {
+  ResultWriter out;
+  write_common(out, bounds);
   out.put_box(family);
   const Accuracy& accuracy = bounds.accuracy;
   out.put(Interval{accuracy.numerator.at_min, accuracy.numerator.at_max});
@@ -79,22 +85,11 @@ void write_bounds(const AccelerationBounds& bounds, const ModelFamily& family) {
   out.put(accuracy.worst_error);
 }
 
-// As write_bounds with each value an interval, then tightest, the box and the
-// ends (numerator, acceleration, inertia, damping, disturbance, and
-// (has, lo, hi) of the worst error's enclosure).
+// write_common, tightest, the box and the ends (numerator, acceleration,
+// inertia, damping, disturbance, and (has, lo, hi) of the worst error's enclosure).
 void write_bounds(const CertifiedBounds& bounds) {
   ResultWriter out;
-  out.put(bounds.torque);
-  out.put(bounds.numerator);
-  out.put(bounds.acceleration);
-  out.put(bounds.worst_error);
-  for (const auto& c : bounds.candidates) {
-    out.put(c.numerator);
-    out.put(c.inertia);
-    out.put(c.acceleration);
-    out.put(c.attains_min);
-    out.put(c.attains_max);
-  }
+  write_common(out, bounds);
   out.put(bounds.tightest);
   out.put_box(bounds.box);
   out.put(bounds.numerator_ends);
