@@ -1,6 +1,7 @@
 #include "request_grid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <optional>
@@ -20,10 +21,47 @@ struct Decimal {
   int exponent;
 };
 
+// The shortest round-trip decimal of x without printing it, where that is
+// N / 10^k with N < 2^52 and k <= 15, the only one of its length: at the
+// least k where some N reads back (N / 10^k, both exact, rounds as strtod
+// does), N is within one of the rounded x 10^k, so it is among three
+// integers; where two of them read back, or the decimals of k digits are
+// denser than the doubles, it answers nothing and the text decides. The
+// text costs tens of microseconds in WebAssembly (printf and strtod with
+// software long doubles), more than a sweep's band itself.
+std::optional<Decimal> short_decimal(double x) {
+  if (x == 0) return Decimal{0, 0};
+  const double m = std::abs(x);
+  if (!std::isfinite(m)) return std::nullopt;
+  const double ulp = std::nextafter(m, HUGE_VAL) - m;
+  double power = 1;
+  for (int k = 0; k <= 15; ++k, power *= 10) {
+    const double y = m * power;
+    if (!(y < 0x1p52) || ulp * power >= 2) return std::nullopt;
+    const double n = std::nearbyint(y);
+    int valid = 0;
+    double found = 0;
+    for (const double candidate : {n - 1, n, n + 1}) {
+      if (candidate > 0 && candidate / power == m) {
+        ++valid;
+        found = candidate;
+      }
+    }
+    if (valid > 1) return std::nullopt;
+    if (valid == 0) continue;
+    auto mantissa = static_cast<std::int64_t>(found);
+    int exponent = -k;
+    for (; mantissa % 10 == 0; mantissa /= 10) ++exponent;
+    return Decimal{x < 0 ? -mantissa : mantissa, exponent};
+  }
+  return std::nullopt;
+}
+
 // The shortest round-trip text of a finite double ("-1.86", "2", "1e-07",
 // "1.5e+20") as a Decimal, or nothing where the text spells more digits than
 // the mantissa holds (a large integer written out in full, as 2^65 is).
 std::optional<Decimal> decimal_of(double x) {
+  if (const auto fast = short_decimal(x)) return fast;
   const std::string text = shortest_text(x);
   Decimal d{0, 0};
   std::size_t i = text[0] == '-' ? 1 : 0;
