@@ -5,6 +5,8 @@
 // numbers. Prints a table and writes build/bench/wasm.json.
 import { mkdir, readFile, writeFile } from 'node:fs/promises';
 
+import ia from 'interval-arithmetic';
+
 import { loadCore } from '../web/api/index.mjs';
 import { table, ns, percent } from './table.mjs';
 import { measure } from './timing.mjs';
@@ -20,21 +22,32 @@ const from = 0.5;
 const to = 2.5;
 
 // The deliberate copy of the formula: the baseline, written as one would from
-// the lesson in plain JavaScript, with all four quotients and no validation.
+// the lesson in plain JavaScript, with all four quotients and no validation,
+// in the lesson's error form as core_bench.cpp's hand loop: N = Jhat a_des +
+// (Bhat - B) v + d, with Bhat - B in [-rB, rB], at its least and greatest.
 function resolvedBox({ jHat, bHat, rJ, rB, dMax }) {
-  return { jHat, bHat, jMin: jHat - rJ, jMax: jHat + rJ, bMin: bHat - rB, bMax: bHat + rB, dMax };
+  return { jHat, bHat, rJ, rB, jMin: jHat - rJ, jMax: jHat + rJ, dMax };
 }
 
 // Writes a_min and a_max at request a and velocity v to lo[i] and hi[i]
-// (V8 inlines it; no array a sample); returns the torque.
-function boundAt(b, v, a, lo, hi, i) {
-  const tau = b.jHat * a + b.bHat * v;
-  const nMin = tau + Math.min(-b.bMin * v, -b.bMax * v) - b.dMax;
-  const nMax = tau + Math.max(-b.bMin * v, -b.bMax * v) + b.dMax;
+// (V8 inlines it; no array a sample); with torque (a trajectory), also the
+// torque to torque[i], and returns the worst error.
+function boundAt(b, v, a, lo, hi, i, torque) {
+  const wLo = -b.rB * v;
+  const wHi = b.rB * v;
+  const rMin = Math.min(wLo, wHi) - b.dMax;
+  const rMax = Math.max(wLo, wHi) + b.dMax;
+  const nMin = b.jHat * a + rMin;
+  const nMax = b.jHat * a + rMax;
   const q0 = nMin / b.jMin, q1 = nMin / b.jMax, q2 = nMax / b.jMin, q3 = nMax / b.jMax;
   lo[i] = Math.min(q0, q1, q2, q3);
   hi[i] = Math.max(q0, q1, q2, q3);
-  return tau;
+  if (torque === undefined) return 0;
+  torque[i] = b.jHat * a + b.bHat * v;
+  // (Jhat - J) a_des + (Bhat - B) v + d over the J each end takes, by the sign of its N.
+  const below = ((nMin >= 0 ? -b.rJ : b.rJ) * a + rMin) / (nMin >= 0 ? b.jMax : b.jMin);
+  const above = ((nMax >= 0 ? b.rJ : -b.rJ) * a + rMax) / (nMax >= 0 ? b.jMin : b.jMax);
+  return Math.max(Math.abs(below), Math.abs(above));
 }
 
 function plainSweep(params, v, points) {
@@ -42,9 +55,10 @@ function plainSweep(params, v, points) {
   const aDes = new Float64Array(points);
   const lo = new Float64Array(points);
   const hi = new Float64Array(points);
-  const step = (to - from) / (points - 1);
+  // The core's requests (request_grid.hpp): for these ends the numerator is
+  // exact, so one division rounds the request correctly.
   for (let i = 0; i < points; ++i) {
-    aDes[i] = i + 1 < points ? from + step * i : to;
+    aDes[i] = (from * (points - 1 - i) + to * i) / (points - 1);
     boundAt(b, v, aDes[i], lo, hi, i);
   }
   return { aDes, lo, hi };
@@ -57,10 +71,7 @@ function plainTrajectory(params, { v, aDes }) {
   const lo = new Float64Array(n);
   const hi = new Float64Array(n);
   const worstError = new Float64Array(n);
-  for (let i = 0; i < n; ++i) {
-    torque[i] = boundAt(b, v[i], aDes[i], lo, hi, i);
-    worstError[i] = Math.max(Math.abs(lo[i] - aDes[i]), Math.abs(hi[i] - aDes[i]));
-  }
+  for (let i = 0; i < n; ++i) worstError[i] = boundAt(b, v[i], aDes[i], lo, hi, i, torque);
   return { torque, lo, hi, worstError };
 }
 
@@ -94,14 +105,42 @@ for (const [name, core] of Object.entries(cores)) {
   assertSame(`${name} trajectory`, core.trajectory(box, check), plainTrajectory(box, check));
 }
 
+// The peer for certified bounds: the lesson's formula in the npm library
+// interval-arithmetic (outward-rounded interval operations), whose enclosure
+// is looser than ours (each operation rounded on its own, J twice).
+function peerCertified({ jHat, bHat, rJ, rB, dMax, v, aDes }) {
+  const J = ia.sub(new ia.Interval(jHat), new ia.Interval(-rJ, rJ));
+  const B = ia.add(new ia.Interval(bHat), new ia.Interval(-rB, rB));
+  const tau = ia.add(ia.mul(new ia.Interval(jHat), new ia.Interval(aDes)), ia.mul(new ia.Interval(bHat), new ia.Interval(v)));
+  const N = ia.add(ia.sub(tau, ia.mul(B, new ia.Interval(v))), new ia.Interval(-dMax, dMax));
+  return ia.div(N, J);
+}
+
 const figures = [];
 const record = (group, variant, n, run) => figures.push({ group, variant, n, ...measure(run, n) });
-for (const points of [201, 10_000]) {
+const reused = (n) => ({ aDes: new Float64Array(n + 2), lo: new Float64Array(n + 2), hi: new Float64Array(n + 2) });
+for (const points of [201, 10_000, 1_000_000]) {
+  const into = reused(points);
+  assertSame('into sweep', cores.wasm.sweep(sweepParams, { from, to, points }, { into }), plainSweep(box, velocity, points));
   record('sweep', 'js', points, () => plainSweep(box, velocity, points).hi[points - 1]);
   for (const [name, core] of Object.entries(cores)) {
     record('sweep', name, points, () => sweepOf(core, points).hi[points - 1]);
   }
+  record('sweep', 'wasm-into', points, () => cores.wasm.sweep(sweepParams, { from, to, points }, { into }).hi[points - 1]);
 }
+
+// One call: plain, certified and the peer library on the lesson's case.
+const lessonCase = { ...box, v: velocity, aDes: 1 };
+const certifiedCase = { ...lessonCase, certified: true };
+const [ours, peer] = [cores.wasm.bounds(certifiedCase).acceleration, peerCertified(lessonCase)];
+if (!(peer.lo <= ours[0] && ours[1] <= peer.hi)) throw new Error('wasm_bench: the peer library encloses less');
+record('bounds', 'wasm', 1, () => cores.wasm.bounds(lessonCase).acceleration[1]);
+record('bounds', 'wasm-certified', 1, () => cores.wasm.bounds(certifiedCase).acceleration[1]);
+record('bounds', 'interval-arithmetic', 1, () => peerCertified(lessonCase).hi);
+
+// A million cases in one boundsMany call (v and aDes columns), as the CLI's --batch takes them.
+const manySamples = trajectorySamples(1_000_000);
+record('many', 'wasm', 1_000_000, () => cores.wasm.boundsMany({ ...box, ...manySamples }).hi[999_999]);
 for (const n of [10_000, 100_000, 1_000_000]) {
   const samples = trajectorySamples(n);
   record('trajectory', 'js', n, () => plainTrajectory(box, samples).hi[n - 1]);
@@ -110,10 +149,9 @@ for (const n of [10_000, 100_000, 1_000_000]) {
   }
 }
 
-// Where the WebAssembly time goes: the fixed cost of a call (Embind reading
-// the argument objects and building the result object, at 2 points), and
-// copying four arrays with slice(), as the binding copies a band out of the
-// heap, against allocating the three arrays of the plain-JS loop.
+// Where the WebAssembly time goes: the fixed cost of a call (at 2 points),
+// and copying four arrays with slice() against allocating the three arrays
+// of the plain-JS loop.
 const heap = new Float64Array(10_000);
 const costs = {
   sweepCallNs: measure(() => sweepOf(cores.wasm, 2).hi[1], 1).nsPerSample,
@@ -129,7 +167,7 @@ console.log(
   table(
     ['benchmark', 'n', 'variant', 'ns/sample', 'spread', 'speed vs plain JS'],
     figures.map((f) => [f.group, f.n, f.variant, ns(f.nsPerSample), percent(f.spread),
-      `${(jsFigure(f).nsPerSample / f.nsPerSample).toFixed(2)}x`]),
+      jsFigure(f) ? `${(jsFigure(f).nsPerSample / f.nsPerSample).toFixed(2)}x` : '']),
   ),
 );
 console.log(`\nA sweep call at 2 points: ${ns(costs.sweepCallNs)} ns. At 10^4, copying four arrays out of ` +
