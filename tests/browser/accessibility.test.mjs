@@ -355,6 +355,13 @@ test('on a phone, while a control changes, the strip under the sticky plot shows
   assert.deepEqual(Object.keys((await strip()).items), ['torque', 'aMin', 'aMax', 'worst']);
   await page.focus('#lab-sJ-slider');
   assert.deepEqual(Object.keys((await strip()).items), ['aMin', 'aMax', 'worst', 'selected']);
+  // Certified, the strip prints the ends as the readouts do (the exact digits here).
+  await page.evaluate(() => window.accelLab.setState({ certified: true }));
+  await page.keyboard.press('ArrowLeft');
+  await page.waitForFunction(() => window.accelLab.getState().sJ === 0.45);
+  const certified = await readouts(page);
+  assert.deepEqual(Object.values((await strip()).items).slice(0, 2),
+    certified.acceleration.text.replace(/^\[|\] rad\/s²$/g, '').split(', ').map((end) => `${end} rad/s²`));
   await page.evaluate(() => document.activeElement.blur());
   assert.equal((await strip()).shown, false);
   assert.deepEqual(page.problems, []);

@@ -10,7 +10,7 @@
 import { localNumbers } from '../state/decimal-comma.js';
 import { translator } from '../state/i18n.js';
 import { ACTUAL_KEYS, UNIT_TEXT } from '../state/quantities.js';
-import { valueText, withUnit } from './format.js';
+import { quantityText, valueText, withUnit } from './format.js';
 import { setRichText } from './rich-text.js';
 
 const TORQUE_KEYS = ['jHat', 'bHat', 'v', 'aDes'];
@@ -28,7 +28,8 @@ function items({ bounds, actual, shown, round }, key, t) {
     ['strip.worst', withUnit(round.bound(bounds.worstError, bounds.ends?.worstError, 6).text, unit)],
   ];
   if (TORQUE_KEYS.includes(key)) list.unshift(['strip.torque', valueText(bounds.torque, UNIT_TEXT.torque, round).text]);
-  if (SELECTED_KEYS.includes(key) && actual && shown.selected) list.push(['strip.selected', valueText(actual.acceleration, unit, round).text]);
+  // The selected model's a is a plain number in both modes, as in the readouts.
+  if (SELECTED_KEYS.includes(key) && actual && shown.selected) list.push(['strip.selected', quantityText(actual.acceleration, unit)]);
   return list.map(([name, text]) => [name, t(name), text]);
 }
 
