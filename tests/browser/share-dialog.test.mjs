@@ -180,7 +180,10 @@ test('each snippet fits at 360, 720 and 1200 px on a host of another origin: the
     await host.goto(bare.holding(`${snippet}\n${HOST_SCRIPT}`, { withScripts: true }));
     frame = await contentFrame(host, 'iframe');
     await frame.waitForSelector('body[data-ready="true"]');
+    // The messages come as the lab lays out; the frame fits once the last has been applied.
     await host.waitForFunction(() => document.querySelector('iframe').style.height !== '');
+    await frame.waitForFunction(() => document.documentElement.scrollHeight <= document.documentElement.clientHeight, undefined, { timeout: 5000 })
+      .catch(() => {});
     assert.deepEqual(await frameFit(frame), { width, overflowX: 0, overflowY: 0 }, `${width} px, host script`);
     // The mount snippet, its bundle from the course page's copy of the site, at the chosen width.
     const mount = (await output(page, 'mount')).replaceAll(new URL('./', both.lab.url).href, `${bare.url}accel-lab/`);
