@@ -6,9 +6,9 @@
 import { AccelInputError } from './input-error.mjs';
 import { createReader } from './read-arguments.mjs';
 
-export function createBeyondBox(module, unwrap) {
+// todays: the core's key table, as the heap block lays it out.
+export function createBeyondBox(module, unwrap, todays) {
   const keys = module.beyondBoxKeys();
-  const todays = module.parameterKeys();
   const added = keys.filter((key) => !todays.includes(key));
   const read = createReader(keys);
   const withCertified = { withCertified: true };

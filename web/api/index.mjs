@@ -57,7 +57,7 @@ export async function loadCore(options = {}) {
   const heap = createHeapCalls(module, fail);
   const read = createReader(heap.keys);
   const withCertified = { withCertified: true };
-  const beyondBox = createBeyondBox(module, unwrap);
+  const beyondBox = createBeyondBox(module, unwrap, heap.keys);
   // Reads params into the parameter block, after the call's other arguments
   // (rest(), returned), which a broken parameter keeps from being read: the
   // first broken argument is the one named. The block is written once all

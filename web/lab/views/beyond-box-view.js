@@ -4,6 +4,7 @@
 // its pieces (data-value their ends, lo,hi,lo,hi,...), and a sentence names
 // the gaps when the set is disconnected. The seed's lab shows none of it.
 import { beyondActive, shownInForm } from '../state/beyond-box.js';
+import { localNumbers } from '../state/decimal-comma.js';
 import { translator } from '../state/i18n.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { bandText } from './format.js';
@@ -25,11 +26,12 @@ export function createBeyondView(root) {
       row.hidden = !pieces;
       // One piece a line: "[lo, hi]", " ∪ [lo, hi]", ..., the unit after the last.
       readout.replaceChildren(...(pieces ?? []).map(([lo, hi], k) => Object.assign(document.createElement('span'), {
-        textContent: `${k ? ' ∪ ' : ''}${bandText(lo, hi, '', result.round)}${k === pieces.length - 1 ? ` ${UNIT_TEXT.acceleration}` : ''}`,
+        textContent: localNumbers(`${k ? ' ∪ ' : ''}${bandText(lo, hi, '', result.round)}${k === pieces.length - 1 ? ` ${UNIT_TEXT.acceleration}` : ''}`, result.lang),
       })));
       readout.dataset.value = pieces ? pieces.flat().map(String).join(',') : '';
       const gaps = pieces ? pieces.slice(1).map(([lo], k) => bandText(pieces[k][1], lo, '', result.round).replace(/^\[(.*)\]$/, '($1)')) : [];
-      showNote(note, gaps.length ? t('beyond.disconnected', { gaps: gaps.join(` ${t('list.and')} `), unit: UNIT_TEXT.acceleration }) : '');
+      const sentence = gaps.length ? t('beyond.disconnected', { gaps: gaps.join(` ${t('list.and')} `), unit: UNIT_TEXT.acceleration }) : '';
+      showNote(note, localNumbers(sentence, result.lang));
       const sweep = result.shown.band ? result.sweep?.pieces : undefined;
       gapLegend.hidden = !sweep || !Array.from(sweep.offsets).some((offset, i) => i > 0 && offset - sweep.offsets[i - 1] > 1);
     },
