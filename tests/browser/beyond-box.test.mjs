@@ -86,5 +86,10 @@ test('beyond the box: folded by default, the disconnected set as its pieces, the
   assert.equal(outward.pieces.value, certified.pieces.flat().join(','));
   assert.equal(outward.pieces.text, '[0.014999, 0.317501] ∪ [0.628333, 1.222501] rad/s²');
   assert.match(outward['worst-error'].text, /^at most 0\.722501/);
+  // In German, a decimal comma, and a semicolon between an interval's ends, open gaps included.
+  await page.evaluate(() => window.accelLab.setState({ certified: false, lang: 'de' }));
+  await page.waitForFunction(() => document.documentElement.lang === 'de');
+  assert.equal((await readouts(page)).pieces.text, '[0,015000; 0,317500] ∪ [0,628333; 1,222500] rad/s²');
+  assert.match(await page.textContent('[data-part="disconnected-note"]'), /\(0,317500; 0,628333\) rad\/s²/);
   await page.close();
 });

@@ -29,7 +29,9 @@ export function createBeyondView(root) {
         textContent: localNumbers(`${k ? ' ∪ ' : ''}${bandText(lo, hi, '', result.round)}${k === pieces.length - 1 ? ` ${UNIT_TEXT.acceleration}` : ''}`, result.lang),
       })));
       readout.dataset.value = pieces ? pieces.flat().map(String).join(',') : '';
-      const gaps = pieces ? pieces.slice(1).map(([lo], k) => bandText(pieces[k][1], lo, '', result.round).replace(/^\[(.*)\]$/, '($1)')) : [];
+      // A gap is open: its ends belong to the pieces. Localised first, so a
+      // comma language's interval keeps its semicolon between the ends.
+      const gaps = pieces ? pieces.slice(1).map(([lo], k) => localNumbers(bandText(pieces[k][1], lo, '', result.round), result.lang).replace(/^\[(.*)\]$/, '($1)')) : [];
       const sentence = gaps.length ? t('beyond.disconnected', { gaps: gaps.join(` ${t('list.and')} `), unit: UNIT_TEXT.acceleration }) : '';
       showNote(note, localNumbers(sentence, result.lang));
       const sweep = result.shown.band ? result.sweep?.pieces : undefined;
