@@ -488,17 +488,6 @@ CertifiedBounds bound(const Hull& h, Arithmetic& a, const VelocityTerms<Arithmet
     b.numerator = {b.numerator_ends.min.lo, b.numerator_ends.max.hi};
   }
 
-  // A band needs a_min and a_max only. N_max >= N_min and N/J is monotone
-  // in J > 0, so of the four candidates' floors the least is N_min's at an
-  // end of the whole J range, and of their ceils the greatest N_max's: the
-  // sign of each numerator end picks its divisor, one directed quotient each
-  // (the filter's, or the exact one), the values the four candidates give.
-  if (scope == Scope::acceleration) {
-    const EndRange<2> inertia{h.inertia.lo.min, h.inertia.hi.max};
-    b.acceleration = {a.least_down(n_min.first, inertia), a.greatest_up(n_max.second, inertia)};
-    return b;
-  }
-
   // floor and ceil are monotone: the extreme floors and ceils of the
   // candidates are those of the exact a_min and a_max.
   b.acceleration = {kInf, -kInf};
