@@ -415,9 +415,15 @@ test('events=1: an embed posts the documented messages to a host of another orig
   await frame.locator('[data-preset="zero-acceleration-command"]').click();
   await frame.locator('#lab-certified-switch').click();
   await frame.locator('[data-action="reveal"]').click();
-  await frame.locator('#lab-rJ-slider').focus();
-  await page.keyboard.press('ArrowRight');
-  await page.keyboard.press('ArrowRight');
+  // The reveal's change posted first: a driver may be slower than the pause,
+  // so each action above may post its own change.
+  await page.waitForFunction(() => window.otherMessages.some((m) => m.name === 'change' && m.state.hide.length === 0));
+  const changesBefore = await page.evaluate(() => window.otherMessages.filter((m) => m.name === 'change').length);
+  // Two changes in one task, faster than any pause.
+  await frame.evaluate(() => {
+    window.accelLab.setState({ rJ: 0.21 });
+    window.accelLab.setState({ rJ: 0.22 });
+  });
   await page.waitForFunction(() => window.otherMessages.filter((m) => m.name === 'change').length >= 1
     && window.otherMessages.at(-1).state.rJ === 0.22);
   const messages = await page.evaluate(() => window.otherMessages);
@@ -429,8 +435,8 @@ test('events=1: an embed posts the documented messages to a host of another orig
   assert.deepEqual(named('preset').map((m) => [m.detail, m.state.aDes]), [[{ preset: 'zero-acceleration-command', by: 'button' }, 0]]);
   assert.deepEqual(named('certified').map((m) => m.detail), [{ certified: true }]);
   assert.deepEqual(named('reveal').map((m) => [m.detail, m.state.hide]), [[{ revealed: ['band'], by: 'button' }, []]]);
-  // Changes are posted once the input pauses: the two key presses are one message.
+  // Changes are posted once the input pauses: the two moves are one message.
   assert.deepEqual(named('change').at(-1).state.rJ, 0.22);
-  assert.ok(named('change').length < 5, `${named('change').length} change messages`);
+  assert.equal(named('change').length, changesBefore + 1);
   await page.close();
 });
