@@ -4,6 +4,10 @@
 // and HEAD, and serves only the files inside its folder: no "..", no encoded
 // separators, no dotfiles, no symbolic link leading out.
 //
+// Where build-site.mjs left a precompressed sibling (lab.js.br, lab.js.gz)
+// and the request's Accept-Encoding allows it, that is sent instead, with
+// the file's own type and headers: brotli first, then gzip.
+//
 // It holds up against clients that misbehave: a download the client
 // abandons closes its file at once, a client that is slow to send its
 // request or goes quiet is cut off by the timeouts, and running out of file
@@ -90,6 +94,39 @@ async function openInside(root, file) {
   return null;
 }
 
+// Each encoding with its sibling's suffix, best first.
+export const PRECOMPRESSED = [['br', '.br'], ['gzip', '.gz']];
+
+// Whether an Accept-Encoding header allows encoding: named, or covered by
+// "*", with a weight above 0 ("br;q=0" refuses it).
+export function accepts(header, encoding) {
+  const weights = new Map();
+  for (const part of (header ?? '').split(',')) {
+    const [token, ...params] = part.split(';').map((piece) => piece.trim().toLowerCase());
+    if (!token) continue;
+    const weight = params.find((param) => param.startsWith('q='));
+    weights.set(token, weight ? Number(weight.slice(2)) : 1);
+  }
+  return (weights.get(encoding) ?? weights.get('*') ?? 0) > 0;
+}
+
+// The best precompressed form of an open file the request accepts, or the
+// file itself ({ encoding: null }). A sibling older than its file is stale
+// (the file rebuilt without it) and is passed over.
+async function encodedForm(root, path, found, acceptEncoding) {
+  for (const [encoding, suffix] of PRECOMPRESSED) {
+    if (!accepts(acceptEncoding, encoding)) continue;
+    const sibling = await openInside(root, path + suffix).catch(() => null);
+    if (!sibling) continue;
+    if (sibling.info.mtimeMs >= found.info.mtimeMs) {
+      await found.handle.close();
+      return { ...sibling, encoding };
+    }
+    await sibling.handle.close();
+  }
+  return { ...found, encoding: null };
+}
+
 const OUT_OF_DESCRIPTORS = new Set(['EMFILE', 'ENFILE']);
 
 async function handle(root, request, response) {
@@ -105,6 +142,7 @@ async function handle(root, request, response) {
   let found;
   try {
     found = await openInside(root, path);
+    if (found) found = await encodedForm(root, path, found, request.headers['accept-encoding']);
   } catch (error) {
     // Too many open files passes: the client may try again shortly.
     if (OUT_OF_DESCRIPTORS.has(error.code)) send(response, 503, 'busy, try again', { 'Retry-After': '1' });
@@ -115,10 +153,13 @@ async function handle(root, request, response) {
     send(response, 404, 'not found');
     return;
   }
-  const { handle: file, info } = found;
+  const { handle: file, info, encoding } = found;
   response.writeHead(200, {
     'Content-Type': TYPES[extname(path)] ?? 'application/octet-stream',
     'Content-Length': info.size,
+    ...(encoding && { 'Content-Encoding': encoding }),
+    // Every file's answer may depend on the header, so caches keep them apart.
+    Vary: 'Accept-Encoding',
     'Cache-Control': 'no-cache',
     ...SECURITY_HEADERS,
   });

@@ -1,27 +1,33 @@
 // The project's static server: the types the browser needs (application/wasm
 // for streaming compilation), the security headers, 404s and no way out of
-// its folder (.., encoded separators, dotfiles, a symbolic link leading out).
+// its folder (.., encoded separators, dotfiles, a symbolic link leading out),
+// and the precompressed siblings build-site.mjs writes, where accepted.
 // serve-load.test.mjs runs it against clients that misbehave.
 import assert from 'node:assert/strict';
-import { mkdir, mkdtemp, rm, symlink, writeFile } from 'node:fs/promises';
+import { mkdir, mkdtemp, readFile, rm, symlink, utimes, writeFile } from 'node:fs/promises';
 import { request } from 'node:http';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { CONTENT_SECURITY_POLICY, startServer } from '../../scripts/serve.mjs';
+import { brotliDecompressSync, gunzipSync, gzipSync } from 'node:zlib';
+import { CONTENT_SECURITY_POLICY, SITE_DIR, accepts, startServer } from '../../scripts/serve.mjs';
 
 let server;
 before(async () => { server = await startServer({ port: 0 }); });
 after(async () => { await server?.close(); });
 
 // A raw request, so that paths reach the server exactly as written.
-function get(path, { method = 'GET', to = server } = {}) {
+// bytes: the body as it came, still encoded.
+function get(path, { method = 'GET', to = server, headers = {} } = {}) {
   const { hostname, port } = new URL(to.url);
   return new Promise((resolve, reject) => {
-    request({ hostname, port, path, method }, (response) => {
-      let body = '';
-      response.on('data', (chunk) => { body += chunk; });
-      response.on('end', () => resolve({ status: response.statusCode, headers: response.headers, body }));
+    request({ hostname, port, path, method, headers }, (response) => {
+      const chunks = [];
+      response.on('data', (chunk) => { chunks.push(chunk); });
+      response.on('end', () => {
+        const bytes = Buffer.concat(chunks);
+        resolve({ status: response.statusCode, headers: response.headers, bytes, body: bytes.toString() });
+      });
     }).on('error', reject).end();
   });
 }
@@ -38,6 +44,54 @@ test('serves the page, the bundle and the core with their types', async () => {
     assert.ok(response.headers['content-type'].startsWith(type), `${path}: ${response.headers['content-type']}`);
     assert.equal(response.headers['content-security-policy'], CONTENT_SECURITY_POLICY, path);
     assert.equal(response.headers['x-content-type-options'], 'nosniff', path);
+  }
+});
+
+test('sends the brotli or gzip sibling where accepted, which decodes to the very file, and the file itself otherwise', async () => {
+  const decode = { br: brotliDecompressSync, gzip: gunzipSync, none: (bytes) => bytes };
+  for (const [path, file, type] of [['/', 'index.html', 'text/html'], ['/lab.js', 'lab.js', 'text/javascript'],
+    ['/lab.css', 'lab.css', 'text/css'], ['/accel_core.wasm', 'accel_core.wasm', 'application/wasm']]) {
+    const plain = await readFile(join(SITE_DIR, file));
+    for (const [acceptEncoding, encoding] of [['gzip, deflate, br', 'br'], ['br', 'br'], ['gzip, deflate', 'gzip'],
+      ['br;q=0, gzip;q=0.5', 'gzip'], ['*', 'br'], ['identity', 'none'], ['*;q=0', 'none'], [undefined, 'none']]) {
+      const what = `${path} with Accept-Encoding ${acceptEncoding}`;
+      const response = await get(path, { headers: acceptEncoding === undefined ? {} : { 'Accept-Encoding': acceptEncoding } });
+      assert.equal(response.status, 200, what);
+      assert.equal(response.headers['content-encoding'], encoding === 'none' ? undefined : encoding, what);
+      assert.equal(response.headers.vary, 'Accept-Encoding', what);
+      assert.ok(response.headers['content-type'].startsWith(type), what);
+      assert.equal(response.headers['content-security-policy'], CONTENT_SECURITY_POLICY, what);
+      assert.equal(Number(response.headers['content-length']), response.bytes.length, what);
+      assert.ok(decode[encoding](response.bytes).equals(plain), what);
+      if (encoding !== 'none') assert.ok(response.bytes.length < plain.length, `${what}: ${response.bytes.length} of ${plain.length} bytes`);
+    }
+  }
+  const head = await get('/lab.js', { method: 'HEAD', headers: { 'Accept-Encoding': 'br' } });
+  assert.deepEqual([head.headers['content-encoding'], head.bytes.length], ['br', 0]);
+  assert.deepEqual(['br', 'gzip', 'x'].map((encoding) => accepts('gzip;q=0.001, BR ; q=1', encoding)), [true, true, false]);
+});
+
+test('passes over a missing or stale sibling: a file rebuilt after its .gz is sent as it is', async () => {
+  const root = await mkdtemp(join(tmpdir(), 'accel-serve-'));
+  try {
+    await writeFile(join(root, 'fresh.js'), 'export const fresh = 1;\n');
+    await writeFile(join(root, 'fresh.js.gz'), gzipSync('export const fresh = 1;\n'));
+    await writeFile(join(root, 'stale.js'), 'export const rebuilt = 2;\n');
+    await writeFile(join(root, 'stale.js.gz'), gzipSync('export const before = 1;\n'));
+    await utimes(join(root, 'stale.js.gz'), new Date(0), new Date(0));
+    const own = await startServer({ port: 0, root });
+    try {
+      // Connection: close, so that closing the server waits for no kept-alive socket.
+      const bothAccepted = { headers: { 'Accept-Encoding': 'gzip, br', Connection: 'close' } };
+      const fresh = await get('/fresh.js', { to: own, ...bothAccepted });
+      assert.deepEqual([fresh.headers['content-encoding'], gunzipSync(fresh.bytes).toString()], ['gzip', 'export const fresh = 1;\n']);
+      const stale = await get('/stale.js', { to: own, ...bothAccepted });
+      assert.deepEqual([stale.headers['content-encoding'], stale.body], [undefined, 'export const rebuilt = 2;\n']);
+    } finally {
+      await own.close();
+    }
+  } finally {
+    await rm(root, { recursive: true, force: true });
   }
 });
 
