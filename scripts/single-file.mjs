@@ -73,6 +73,8 @@ export async function buildSingleFile(root, outFile) {
   const styleText = Object.fromEntries(await Promise.all(styles.map(async (name) => [name, checkInlinable(await publicFile(name), 'style')])));
   html = html.replace(/<style data-file="([\w.-]+)"><\/style>/g, (_tag, name) => `<style>${styleText[name]}</style>`);
 
+  // The core's bytes are in the script: nothing to preload.
+  html = replaceTags(html, /\n *<link rel="preload" href="accel_core\.wasm"[^>]*>/, () => '');
   html = replaceTags(html, /<script type="module" src="lab\.js"><\/script>/, () => `<script type="module">${script}</script>`);
   const icon = Buffer.from(await publicFile('favicon.svg')).toString('base64');
   html = replaceTags(html, /<link rel="icon" href="favicon\.svg"/, () => `<link rel="icon" href="data:image/svg+xml;base64,${icon}"`);

@@ -61,6 +61,57 @@ test('the CSV\'s requests read as decimals (-1.86), and the kink at -0.3 is one 
   await page.close();
 });
 
+// Runs before the page's scripts: counts what the load must not do, as it
+// stood the moment the lab was ready: Intl number formats made (Chart.js's
+// tick labels used to), numbers written by toLocaleString, and draws of the
+// lab's chart (Chart.js clears its canvas at each one).
+function countLoadWork() {
+  const work = { numberFormats: 0, localeStrings: 0, draws: 0 };
+  const { NumberFormat } = Intl;
+  Intl.NumberFormat = function counted(...args) {
+    work.numberFormats += 1;
+    return new NumberFormat(...args);
+  };
+  const { toLocaleString } = Number.prototype;
+  Number.prototype.toLocaleString = function counted(...args) {
+    work.localeStrings += 1;
+    return toLocaleString.apply(this, args);
+  };
+  const { clearRect } = CanvasRenderingContext2D.prototype;
+  CanvasRenderingContext2D.prototype.clearRect = function counted(...args) {
+    if (this.canvas.closest('#lab')) work.draws += 1;
+    return clearRect.apply(this, args);
+  };
+  new MutationObserver((_changes, observer) => {
+    if (document.body?.dataset.ready !== 'true') return;
+    window.loadWork = { ...work };
+    observer.disconnect();
+  }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
+}
+
+test('the load asks for the core first, draws the chart once, with the band, and formats no number with Intl; German ticks have a comma', async () => {
+  // A short sweep, so that the ticks' steps are tenths.
+  const page = await openLab(lab, '?aFrom=0.5&aTo=1', { initScript: countLoadWork });
+  assert.deepEqual(await page.evaluate(() => window.loadWork), { numberFormats: 0, localeStrings: 0, draws: 1 });
+  // The page's preload link fetched the core, and the core's loader took that response rather than fetch it again.
+  assert.deepEqual(await page.evaluate(() => performance.getEntriesByType('resource')
+    .filter((entry) => entry.name.endsWith('/accel_core.wasm')).map((entry) => entry.initiatorType)), ['link']);
+  // Each tick's label is its value to the decimals of the ticks' step, as Chart.js's own labels were.
+  const ticks = () => page.evaluate(() => ['x', 'y'].map((axis) => window.accelLab.chart.scales[axis].ticks
+    .map(({ value, label }) => ({ value, label }))));
+  const english = await ticks();
+  for (const axis of english) {
+    assert.ok(axis.length >= 5, JSON.stringify(axis));
+    const decimals = Math.max(0, -Math.floor(Math.log10(axis[2].value - axis[1].value)));
+    assert.ok(decimals >= 1, JSON.stringify(axis));
+    for (const { value, label } of axis) assert.equal(label, value === 0 ? '0' : value.toFixed(decimals));
+  }
+  await page.evaluate(() => window.accelLab.setState({ lang: 'de' }));
+  assert.deepEqual(await ticks(), english.map((axis) => axis.map(({ value, label }) => ({ value, label: label.replace('.', ',') }))));
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 for (const colorScheme of ['light', 'dark']) test(`the PNG is the figure on white, 1920x1200, with the band in it (${colorScheme} screen)`, async () => {
   const page = await openLab(lab, '', { colorScheme });
   const { name, path } = await download(page, 'Download PNG');

@@ -105,6 +105,9 @@ export async function mountLab(element, options = {}) {
   }
   const { state: initial, view, id = nextId(), linkBase } = readOptions(options);
   if (mountedIds.has(id)) throw new TypeError(`a lab with id ${id} is already mounted`);
+  // The core first: fetched and compiled (streaming, where served) while
+  // the lab builds its markup.
+  const loading = sharedCore();
   // By default links open the full lab, index.html beside this bundle.
   const base = new URL(linkBase ?? new URL('./', import.meta.url), document.baseURI);
 
@@ -212,7 +215,7 @@ export async function mountLab(element, options = {}) {
 
   let core;
   try {
-    core = await sharedCore();
+    core = await loading;
   } catch (error) {
     showNote(part('global-error'), `The lab could not start: ${error.message}`);
     throw error;

@@ -5,7 +5,6 @@
 import { translate } from '../state/i18n.js';
 import { caseFileStem } from '../views/case-text.js';
 import { sweepCsv } from './csv.js';
-import { figurePng } from './figure-png.js';
 
 // A blob: link clicked from inside the lab, so it works from file:// and
 // under the page's Content-Security-Policy; the URL is freed once the
@@ -48,6 +47,9 @@ export function createActions(parts, lab) {
 
   downloadPng.addEventListener('click', async () => {
     const { state, result } = lab.latest();
+    // Loaded at the first export: the figure's code and Chart.js's legend and
+    // title are no part of the page's load.
+    const { figurePng } = await import('./figure-png.js');
     download(container, await figurePng(container, result, state), `${caseFileStem(state)}.png`);
     say('status.figure');
   });

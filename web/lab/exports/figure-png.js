@@ -3,11 +3,15 @@
 // both are HTML, which a canvas export would lose), on white and in the light
 // palette whatever the screen's: a transparent PNG loses its dark text on a
 // dark slide or in a dark-mode viewer.
-import { Legend, defaults, layouts } from 'chart.js';
+import { Chart, Legend, Title, defaults, layouts } from 'chart.js';
 import { translate } from '../state/i18n.js';
 import { plainText } from '../views/rich-text.js';
 import { buildChart, captionLines, paletteOf, plot } from '../views/chart.js';
 import { fillHatted, measureHatted } from '../views/hats.js';
+
+// The page's chart needs neither: this module is loaded, and registers them,
+// when a figure is first exported (actions.js).
+Chart.register(Legend, Title);
 
 const SIZE = { width: 960, height: 600 };
 const PIXEL_RATIO = 2;

@@ -4,15 +4,16 @@
 // same functions here, so the file shows what the screen shows.
 // Chart.js is imported piece by piece; Filler draws the band, without it the
 // band silently disappears. On the page the legend is HTML beside the canvas
-// (it wraps on a phone and can write subscripts); Legend and Title are for
-// the exported figure, which has no HTML around it.
+// (it wraps on a phone and can write subscripts); Legend and Title are the
+// exported figure's, which has no HTML around it, and figure-png.js, loaded
+// when a figure is first exported, registers them.
 import {
-  Chart, Filler, Legend, LineController, LineElement, LinearScale, PointElement, Title, Tooltip,
+  Chart, Filler, LineController, LineElement, LinearScale, PointElement, Tooltip,
 } from 'chart.js';
 import { caseSentence } from './case-text.js';
 import { hatNodes } from './hats.js';
 import { bandText, quantityText, rangeText, sixDecimals } from './format.js';
-import { localNumbers, usesDecimalComma } from '../state/decimal-comma.js';
+import { localNumber, localNumbers } from '../state/decimal-comma.js';
 import { translator } from '../state/i18n.js';
 import { UNIT_TEXT } from '../state/quantities.js';
 import { sampledModelsPlot, setSampledModels } from './sampled-models-plot.js';
@@ -20,7 +21,7 @@ import { pinnedBandsPlot, setPinnedBands } from './pinned-bands-plot.js';
 import { bandPiecesPlot, setBandPieces } from './band-pieces-plot.js';
 import { samplesSentence } from './sample-readouts.js';
 
-Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip, Legend, Title);
+Chart.register(LineController, LineElement, PointElement, LinearScale, Filler, Tooltip);
 
 // Chart.js draws dataset 0 last, i.e. on top: the marker, then the dashed
 // nominal line over the selected one (they coincide when the box collapses).
@@ -142,6 +143,24 @@ function datasets() {
   ];
 }
 
+// A tick's label with as many decimals as the step between ticks needs, as
+// Chart.js's own formatter gives it, but without Intl, whose first number
+// format was among the costliest calls of the page's load: in the language's
+// writing (decimal-comma.js), with no digit grouping in any language.
+function tickLabel(lang) {
+  return (value, _index, ticks) => {
+    if (value === 0) return '0';
+    let step = value;
+    if (ticks.length > 1) {
+      step = ticks.length > 3 ? ticks[2].value - ticks[1].value : ticks[1].value - ticks[0].value;
+      if (Math.abs(step) >= 1 && value !== Math.floor(value)) step = value - Math.floor(value);
+    }
+    const magnitude = Math.log10(Math.abs(step));
+    const decimals = Number.isNaN(magnitude) ? 1 : Math.max(Math.min(-Math.floor(magnitude), 20), 0);
+    return localNumber(value.toFixed(decimals), lang);
+  };
+}
+
 function axis(title) {
   return { type: 'linear', title: { display: true, text: title, font: { size: 13 } }, ticks: {}, grid: {} };
 }
@@ -260,18 +279,15 @@ export function buildChart(canvas, palette, extra = {}, plugins = []) {
   return new Chart(canvas, config);
 }
 
-// Puts one evaluated state on chart; an empty chart when there is no band.
-// A hidden part gets no data, and the axes fit only what is drawn, so not
-// even their limits tell where a hidden band lies.
-export function plot(chart, result, state) {
+// Puts one evaluated state on chart, for its next update; an empty chart
+// when there is no band. A hidden part gets no data, and the axes fit only
+// what is drawn, so not even their limits tell where a hidden band lies.
+function fill(chart, result, state) {
   const { bounds, sweep, shown } = result;
   roundings.set(chart, result.round);
   languages.set(chart, result.lang);
   const t = translator(result.lang);
-  // Ticks in the language's writing (decimal-comma.js): Chart.js formats
-  // them with Intl for options.locale; a comma language groups no digits.
-  chart.options.locale = usesDecimalComma(result.lang) ? result.lang : 'en-US';
-  for (const scale of [chart.options.scales.x, chart.options.scales.y]) scale.ticks.format = usesDecimalComma(result.lang) ? { useGrouping: false } : undefined;
+  for (const scale of [chart.options.scales.x, chart.options.scales.y]) scale.ticks.callback = tickLabel(result.lang);
   chart.options.scales.x.title.text = t('chart.x', { unit: UNIT_TEXT.acceleration });
   chart.options.scales.y.title.text = t('chart.y', { unit: UNIT_TEXT.acceleration });
   const sets = chart.data.datasets;
@@ -308,7 +324,19 @@ export function plot(chart, result, state) {
     chart.options.plugins.tooltip.callbacks.title = (items) => localNumbers(`${sweep.axis.symbol} = ${quantityText(items[0].parsed.x, sweep.axis.unit)}`, result.lang);
     Object.assign(chart.options.scales.y, limits);
   }
+}
+
+// Draws one evaluated state on chart.
+export function plot(chart, result, state) {
+  fill(chart, result, state);
   chart.update('none');
+}
+
+// A chart that holds result from its start (filled before Chart.js's first
+// layout), so its first draw, in the constructor, is the band and no empty
+// frame is laid out and drawn before it.
+function chartWith(canvas, palette, result, state) {
+  return buildChart(canvas, palette, {}, [{ id: 'firstResult', beforeInit: (chart) => fill(chart, result, state) }]);
 }
 
 // Paper has several times a screen's pixel density: a canvas drawn at the
@@ -316,12 +344,15 @@ export function plot(chart, result, state) {
 const PRINT_PIXEL_RATIO = 3;
 
 
-// The live chart: repainted when the screen turns dark or light, and for
-// printing in the paper palette at three times the screen's density.
-// legend: the page's legend; an item marked data-shows hides with its part.
+// The live chart: built at the first render, with its result, since the lab
+// renders only once the core has arrived; repainted when the screen turns
+// dark or light, and for printing in the paper palette at three times the
+// screen's density. legend: the page's legend; an item marked data-shows
+// hides with its part.
 export function createChart(canvas, { emptyNote, captionText, description, legend }) {
-  const chart = buildChart(canvas, paletteOf(canvas));
+  let chart = null;
   const repaint = (palette, pixelRatio) => {
+    if (!chart) return;
     paint(chart, palette);
     chart.options.devicePixelRatio = pixelRatio;
     chart.resize();
@@ -334,11 +365,15 @@ export function createChart(canvas, { emptyNote, captionText, description, legen
   addEventListener('beforeprint', toPaper);
   addEventListener('afterprint', toScreen);
   return {
-    chart,
+    // The Chart.js instance, once rendered.
+    get chart() {
+      return chart;
+    },
     // After the lab's theme switched its palette (theme.js).
     repaint: toScreen,
     render(result, state) {
-      plot(chart, result, state);
+      if (chart) plot(chart, result, state);
+      else chart = chartWith(canvas, paletteOf(canvas), result, state);
       for (const item of legend.querySelectorAll('[data-shows]')) item.hidden = !result.shown[item.dataset.shows];
       emptyNote.hidden = Boolean(result.sweep);
       // One span a line, so a phone's sticky plot can drop the case, which
@@ -355,7 +390,7 @@ export function createChart(canvas, { emptyNote, captionText, description, legen
       scheme.removeEventListener('change', toScreen);
       removeEventListener('beforeprint', toPaper);
       removeEventListener('afterprint', toScreen);
-      chart.destroy();
+      chart?.destroy();
     },
   };
 }
