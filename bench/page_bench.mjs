@@ -32,11 +32,12 @@ const BIG_SWEEP = 1000;
 async function siteWithPoints(points) {
   const dir = `${out}site-${points}`;
   await rm(dir, { recursive: true, force: true });
-  await cp(SITE_DIR, dir, { recursive: true, filter: (path) => !path.endsWith('.map') });
+  // Without the maps and the precompressed files, which are the 201-point bundle's.
+  await cp(SITE_DIR, dir, { recursive: true, filter: (path) => !/\.(map|br|gz)$/.test(path) });
   const setPoints = {
     name: 'sweep-points',
     setup(bundler) {
-      bundler.onLoad({ filter: /web[\\/]lab[\\/]quantities\.js$/ }, async ({ path }) => {
+      bundler.onLoad({ filter: /web[\\/]lab[\\/]state[\\/]quantities\.js$/ }, async ({ path }) => {
         const source = await readFile(path, 'utf8');
         const constant = /SWEEP_POINTS = \d+;/;
         if (!constant.test(source)) throw new Error(`page_bench: no "SWEEP_POINTS = <n>;" in ${path}`);
@@ -110,6 +111,7 @@ async function redrawFigures(browser, url, points) {
   const { times, bandPoints } = await page.evaluate(timeMoves,
     { key, values: sliderPath(key, WARMUP_MOVES + MOVES), warmup: WARMUP_MOVES });
   await page.context().close();
+  if (bandPoints !== points) throw new Error(`page_bench: the ${points}-point page drew ${bandPoints} band points`);
   return {
     points, bandPoints, slider: key, moves: MOVES,
     ...Object.fromEntries(Object.entries(times).map(([name, ms]) => [name, summary(ms)])),
