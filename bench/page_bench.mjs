@@ -111,7 +111,8 @@ async function redrawFigures(browser, url, points) {
   const { times, bandPoints } = await page.evaluate(timeMoves,
     { key, values: sliderPath(key, WARMUP_MOVES + MOVES), warmup: WARMUP_MOVES });
   await page.context().close();
-  if (bandPoints !== points) throw new Error(`page_bench: the ${points}-point page drew ${bandPoints} band points`);
+  // The band holds the sweep's points and its kinks.
+  if (bandPoints < points) throw new Error(`page_bench: the ${points}-point page drew only ${bandPoints} band points`);
   return {
     points, bandPoints, slider: key, moves: MOVES,
     ...Object.fromEntries(Object.entries(times).map(([name, ms]) => [name, summary(ms)])),
