@@ -12,13 +12,6 @@ endif()
 # operation the same way so they return the same doubles.
 add_compile_options(-Wall -Wextra -Werror -ffp-contract=off)
 
-# The WebAssembly core is optimised for size (web/bindings links it with -Oz
-# too): measured, -Oz gave 183 kB (82 kB gzipped) against -O3's 323 kB (118 kB
-# gzipped). No optimisation level changes a double: only -ffp-contract does.
-if(EMSCRIPTEN)
-  set(CMAKE_CXX_FLAGS_RELEASE "-Oz -DNDEBUG")
-endif()
-
 option(ACCEL_BENCHMARKS "Build the native benchmarks in bench/ (needs Google Benchmark)" OFF)
 option(ACCEL_WASM_SIMD "Compile the WebAssembly core with WebAssembly SIMD (-msimd128)" OFF)
 option(ACCEL_FUZZERS "Build the libFuzzer targets in tests/fuzz/ under ASan and UBSan (needs clang)" OFF)

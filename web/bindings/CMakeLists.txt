@@ -9,8 +9,7 @@ set_target_properties(accel_core_wasm PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 target_link_options(accel_core_wasm PRIVATE
   -lembind
-  # For size, as the core is compiled (CMakeLists.txt).
-  -Oz
+  -O3
   -sMODULARIZE
   -sEXPORT_ES6
   -sEXPORT_NAME=createAccelCore
